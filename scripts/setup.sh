@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs the Debian packages the testbed needs (only those missing), then configures and builds it.
+# Usage: scripts/setup.sh            (from anywhere; builds into <repo>/build)
+set -euo pipefail
+
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+
+# Everything comes from Debian 12 (bookworm). Why each is here:
+packages=(
+  build-essential cmake pkg-config  # the C++20 toolchain and build
+  libmujoco-dev libqhull-dev        # physics (MuJoCo 2.2.2); its CMake config names qhull's headers
+  libeigen3-dev                     # linear algebra
+  libceres-dev                      # the factor-graph estimator
+  liburdfdom-dev                    # the estimator reads the robot's URDF
+  libyaml-cpp-dev                   # scenario files
+  libcli11-dev                      # the `coral` command line
+  libgtest-dev libgmock-dev         # tests (CTest + GoogleTest)
+  libbenchmark-dev                  # benchmarks (Google Benchmark)
+  libosmesa6-dev ffmpeg             # off-screen rendering and video encoding
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S "$repo" -B "$repo/build" -DCMAKE_BUILD_TYPE=Release > "$repo/build.log" 2>&1 || { cat "$repo/build.log"; exit 1; }
+cmake --build "$repo/build" -j"$(nproc)" >> "$repo/build.log" 2>&1 || { tail -50 "$repo/build.log"; exit 1; }
+echo "setup: built into $repo/build"

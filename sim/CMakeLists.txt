@@ -1,0 +1,14 @@
+# sim: world building from a scenario, terrain, actors, the gait controller, ground truth, the step loop.
+add_library(coral_sim
+  scenario.cpp
+  route.cpp
+  actors.cpp
+  world.cpp
+  terrain_probe.cpp
+  gait_controller.cpp
+  route_follower.cpp
+  ground_truth.cpp
+  simulation.cpp
+)
+target_include_directories(coral_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(coral_sim PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp)

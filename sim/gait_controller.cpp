@@ -1,0 +1,310 @@
+#include "sim/gait_controller.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace coral::sim {
+namespace {
+
+constexpr double kGravity = 9.81;
+constexpr std::array<const char*, GaitController::kLegs> kLegNames = {"FL", "FR", "HL", "HR"};
+constexpr std::array<double, GaitController::kLegs> kTrotOffsets = {0.0, 0.5, 0.5, 0.0};  // diagonal pairs
+
+int requireId(const mjModel* m, mjtObj type, const std::string& name) {
+  const int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) throw std::runtime_error("robot model has no '" + name + "' (the gait controller needs it)");
+  return id;
+}
+
+// Minimum-jerk blend 0 -> 1 and its derivative with respect to u.
+double blend(double u) { return u * u * u * (10.0 + u * (-15.0 + 6.0 * u)); }
+double blendRate(double u) { return 30.0 * u * u * (1.0 - u) * (1.0 - u); }
+
+// The swing foot's path as fractions of the way from lift-off to the foothold, at swing phase u in [0, 1].
+// Horizontal motion waits for the foot to leave the ground and ends before it lands, so the swing never
+// drags a loaded foot; the height blends over the whole swing; the bump 16 u^2 (1-u)^2 lifts it clear.
+struct SwingProfile {
+  double along, along_rate, height, height_rate, bump, bump_rate;  // rates per unit of swing phase
+};
+constexpr double kHold = 0.1;              // share of the swing at each end without horizontal motion
+constexpr double kTouchdownDepth = 0.01;   // m, aim below the foothold: meet the ground, never hover
+
+SwingProfile swingProfile(double u) {
+  const double u_h = std::clamp((u - kHold) / (1.0 - 2.0 * kHold), 0.0, 1.0);
+  return {blend(u_h), blendRate(u_h) / (1.0 - 2.0 * kHold), blend(u), blendRate(u),
+          16.0 * u * u * (1.0 - u) * (1.0 - u), 32.0 * u * (1.0 - u) * (1.0 - 2.0 * u)};
+}
+
+// Swing phase at which the foot has covered `fraction` of the horizontal way (the profile is monotonic).
+double phaseAtFraction(double fraction) {
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 30; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (swingProfile(mid).along < fraction ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d s;
+  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return s;
+}
+
+Eigen::Vector3d rotationLog(const Eigen::Matrix3d& r) {
+  const Eigen::AngleAxisd aa(r);
+  return aa.angle() * aa.axis();
+}
+
+}  // namespace
+
+GaitController::GaitController(const mjModel* model, GaitOptions options)
+    : model_(model), options_(options), jac_(3 * model->nv) {
+  trunk_body_ = requireId(model, mjOBJ_BODY, "trunk");
+  for (int i = 0; i < kLegs; ++i) {
+    Leg& leg = legs_[i];
+    const std::string n = kLegNames[i];
+    leg.foot_site = requireId(model, mjOBJ_SITE, n + "_foot");
+    leg.foot_geom = requireId(model, mjOBJ_GEOM, n + "_foot");
+    leg.hip_body = requireId(model, mjOBJ_BODY, n + "_thigh");
+    const std::array<std::string, 3> joints = {n + "_hip_x", n + "_hip_y", n + "_knee"};
+    for (int j = 0; j < 3; ++j) {
+      leg.dof[j] = model->jnt_dofadr[requireId(model, mjOBJ_JOINT, joints[j])];
+      leg.actuator[j] = requireId(model, mjOBJ_ACTUATOR, joints[j]);
+    }
+    leg.phase_offset = kTrotOffsets[i];
+  }
+  mass_ = model->body_subtreemass[trunk_body_];
+
+  // Composite inertia about the robot's centre of mass in the trunk frame, legs in the model's rest pose.
+  mjData* d = mj_makeData(model);
+  mj_forward(model, d);
+  const Eigen::Vector3d com(d->subtree_com[3 * trunk_body_], d->subtree_com[3 * trunk_body_ + 1],
+                            d->subtree_com[3 * trunk_body_ + 2]);
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+  for (int b = 0; b < model->nbody; ++b) {
+    if (model->body_rootid[b] != trunk_body_) continue;
+    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> r(d->ximat + 9 * b);
+    const Eigen::Vector3d c = Eigen::Map<const Eigen::Vector3d>(d->xipos + 3 * b) - com;
+    const Eigen::Vector3d diag(model->body_inertia[3 * b], model->body_inertia[3 * b + 1], model->body_inertia[3 * b + 2]);
+    inertia += r * diag.asDiagonal() * r.transpose() +
+               model->body_mass[b] * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+  }
+  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> r_trunk(d->xmat + 9 * trunk_body_);
+  inertia_body_ = r_trunk.transpose() * inertia * r_trunk;
+  mj_deleteData(d);
+}
+
+bool GaitController::footTouching(const mjData* data, const Leg& leg) const {
+  for (int i = 0; i < data->ncon; ++i) {
+    const mjContact& c = data->contact[i];
+    if ((c.geom1 == leg.foot_geom || c.geom2 == leg.foot_geom) && c.dist < 0.002) return true;
+  }
+  return false;
+}
+
+// Moves a foothold along the walking direction until it sits well inside a tread: a round foot on a
+// tread's nose rolls off, and a shank that leans over a riser hits its nose. A riser that rises away from
+// the foot must be `riser_margin` away (the shank leans over it late or early in stance); a drop away from
+// the foot only `edge_margin` (the foot's radius plus a little). Returns the shift (m) along `along`.
+double GaitController::clearSpot(const TerrainProbe& probe, Eigen::Vector2d xy, const Eigen::Vector2d& along,
+                                 double from_z) const {
+  constexpr double kSpacing = 0.02;  // m between terrain samples
+  constexpr double kJump = 0.015;    // m between neighbouring samples: steeper than any ramp, so an edge
+  constexpr int kHalf = 15;          // samples each side: the window covers shifts and margins
+  std::array<double, 2 * kHalf + 1> h{};
+  for (int k = -kHalf; k <= kHalf; ++k) {
+    const Eigen::Vector2d p = xy + along * (k * kSpacing);
+    h[k + kHalf] = probe.height(p.x(), p.y(), from_z, 0.0);
+  }
+  const int riser = static_cast<int>(std::ceil(options_.riser_margin / kSpacing));
+  const int drop = static_cast<int>(std::ceil(options_.edge_margin / kSpacing));
+  auto clear = [&](int c) {  // is sample c a safe foothold?
+    for (int k = c + 1; k <= std::min(2 * kHalf, c + riser); ++k) {   // ahead of the foot
+      const double jump = h[k] - h[k - 1];
+      if (jump > kJump || (jump < -kJump && k - c <= drop)) return false;
+    }
+    for (int k = c - 1; k >= std::max(0, c - riser); --k) {          // behind the foot
+      const double jump = h[k] - h[k + 1];
+      if (jump > kJump || (jump < -kJump && c - k <= drop)) return false;
+    }
+    return true;
+  };
+  const int max_shift = kHalf - riser;
+  for (int step = 0; step <= max_shift; ++step) {
+    if (clear(kHalf + step)) return step * kSpacing;
+    if (step > 0 && clear(kHalf - step)) return -step * kSpacing;
+  }
+  return 0.0;
+}
+
+// Height of the swing bump: the least that keeps the foot `swing_clearance` over the terrain along its way
+// (tapered to zero at lift-off and touchdown), so a step down is not first climbed and a step up is cleared.
+double GaitController::swingLift(const TerrainProbe& probe, const Leg& leg, double from_z, double foot_radius) const {
+  constexpr int kSamples = 12;
+  const double rise = leg.target.z() - kTouchdownDepth - leg.lift_off.z();
+  double lift = 0.03;  // m, a minimum so that even flat ground sees the foot lifted
+  for (int k = 1; k < kSamples; ++k) {
+    const double fraction = static_cast<double>(k) / kSamples;
+    const Eigen::Vector3d q = leg.lift_off + (leg.target - leg.lift_off) * fraction;
+    const double ground = probe.height(q.x(), q.y(), from_z, q.z() - foot_radius) + foot_radius;
+    const double needed = ground + options_.swing_clearance * 4.0 * fraction * (1.0 - fraction);
+    const SwingProfile profile = swingProfile(phaseAtFraction(fraction));
+    lift = std::max(lift, (needed - leg.lift_off.z() - rise * profile.height) / profile.bump);
+  }
+  return lift;
+}
+
+Eigen::Vector3d GaitController::planFoothold(const mjData* data, const Leg& leg, const GaitCommand& command,
+                                             double time_to_touchdown, const TerrainProbe& probe) const {
+  const Eigen::Vector3d trunk(data->xpos + 3 * trunk_body_);
+  const Eigen::Vector3d hip(data->xpos + 3 * leg.hip_body);
+  const Eigen::Vector3d v(data->qvel);
+  const Eigen::Vector3d v_cmd(command.velocity.x(), command.velocity.y(), 0.0);
+  // Hip at touchdown: the trunk moves at the commanded velocity and turns at the commanded rate.
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(command.yaw_rate * time_to_touchdown, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  Eigen::Vector3d hip_td = trunk + v_cmd * time_to_touchdown + turn * (hip - trunk);
+  // Raibert: touch down half a stance ahead of the hip, plus a correction for the velocity error.
+  const double stance_time = options_.duty * options_.period;
+  Eigen::Vector3d foothold = hip_td + v_cmd * (0.5 * stance_time) + options_.raibert_gain * (v - v_cmd);
+  const double from_z = trunk.z() + 1.0;
+  const Eigen::Vector2d along(std::cos(command.yaw), std::sin(command.yaw));
+  const double shift = clearSpot(probe, foothold.head<2>(), along, from_z);
+  foothold.head<2>() += along * shift;
+  const double foot_radius = model_->geom_size[3 * leg.foot_geom];
+  foothold.z() = probe.height(foothold.x(), foothold.y(), from_z, trunk.z() - 0.5) + foot_radius;
+  return foothold;
+}
+
+void GaitController::compute(const mjData* data, const GaitCommand& command, const TerrainProbe& probe, mjtNum* ctrl) {
+  const mjModel* m = model_;
+  const double t = data->time;
+  const Eigen::Vector3d com(data->subtree_com + 3 * trunk_body_);
+  const Eigen::Vector3d p(data->xpos + 3 * trunk_body_);
+  const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> rot(data->xmat + 9 * trunk_body_);
+  const Eigen::Matrix3d r_wb = rot;
+  const Eigen::Vector3d v(data->qvel);                                   // free joint: world frame
+  const Eigen::Vector3d omega = r_wb * Eigen::Vector3d(data->qvel + 3);  // free joint: body frame
+
+  // Gait schedule: start trotting on a walk command; stop only in a four-foot phase.
+  if (command.walk && standing_) {
+    standing_ = false;
+    gait_start_ = t;
+    for (Leg& leg : legs_) leg.swing_cycle = std::floor(leg.phase_offset) - 1;
+  }
+  const double swing_time = (1.0 - options_.duty) * options_.period;
+  int stance_count = 0;
+  for (Leg& leg : legs_) {
+    if (standing_) {
+      leg.stance = true;
+    } else {
+      const double u = (t - gait_start_) / options_.period + leg.phase_offset;
+      const double cycle = std::floor(u);
+      const double phase = u - cycle;
+      const bool scheduled_swing = phase >= options_.duty;
+      if (scheduled_swing && leg.swing_cycle != cycle) {
+        leg.swing_cycle = cycle;
+        leg.swing_start = t - (phase - options_.duty) * options_.period;
+        leg.lift_off = Eigen::Vector3d(data->site_xpos + 3 * leg.foot_site);
+        leg.touched = false;
+        leg.next_plan = t;
+      }
+      if (scheduled_swing && !leg.touched && (t - leg.swing_start) > 0.7 * swing_time && footTouching(data, leg))
+        leg.touched = true;  // early touchdown: the ground came sooner than planned
+      leg.stance = !scheduled_swing || leg.touched;
+    }
+    stance_count += leg.stance;
+  }
+  if (!command.walk && !standing_ && stance_count == kLegs) {
+    standing_ = true;
+    gait_start_ = -1.0;
+  }
+
+  // Desired trunk wrench about the centre of mass, world frame. The velocity loop has an integral term:
+  // the legs' own dynamics make the realised stance forces fall short of the commanded ones.
+  const Eigen::Vector2d velocity_error = command.velocity - v.head<2>();
+  velocity_integral_ += velocity_error * m->opt.timestep;
+  velocity_integral_ = velocity_integral_.cwiseMax(-0.5).cwiseMin(0.5);
+  const Eigen::Vector2d horizontal = options_.kd_velocity * velocity_error + options_.ki_velocity * velocity_integral_;
+  const Eigen::Vector3d force =
+      mass_ * Eigen::Vector3d(horizontal.x(), horizontal.y(),
+                              options_.kp_height * (command.height - p.z()) +
+                                  options_.kd_height * (command.climb_rate - v.z()) + kGravity);
+  const Eigen::Matrix3d r_des = (Eigen::AngleAxisd(command.yaw, Eigen::Vector3d::UnitZ()) *
+                                 Eigen::AngleAxisd(command.pitch, Eigen::Vector3d::UnitY()))
+                                    .toRotationMatrix();
+  const Eigen::Vector3d attitude_error = rotationLog(r_des * r_wb.transpose());
+  const Eigen::Vector3d omega_des(0.0, 0.0, command.yaw_rate);
+  const Eigen::Matrix3d inertia_world = r_wb * inertia_body_ * r_wb.transpose();
+  const Eigen::Vector3d torque =
+      inertia_world * (options_.kp_attitude * attitude_error + options_.kd_attitude * (omega_des - omega));
+
+  // Distribute the wrench over the stance feet: min |A f - w|^2_W + alpha |f|^2.
+  std::array<int, kLegs> stance_legs{};
+  int n = 0;
+  for (int i = 0; i < kLegs; ++i)
+    if (legs_[i].stance) stance_legs[n++] = i;
+  Eigen::MatrixXd a(6, 3 * n);
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Vector3d r = Eigen::Vector3d(data->site_xpos + 3 * legs_[stance_legs[k]].foot_site) - com;
+    a.block<3, 3>(0, 3 * k).setIdentity();
+    a.block<3, 3>(3, 3 * k) = skew(r);
+  }
+  Eigen::Matrix<double, 6, 1> wrench;
+  wrench << force, torque;
+  Eigen::Matrix<double, 6, 1> weight;
+  weight << 1.0, 1.0, 1.0, 4.0, 4.0, 4.0;
+  const Eigen::MatrixXd at_w = a.transpose() * weight.asDiagonal();
+  const Eigen::MatrixXd normal = at_w * a + 1e-4 * Eigen::MatrixXd::Identity(3 * n, 3 * n);
+  const Eigen::VectorXd forces = normal.ldlt().solve(at_w * wrench);
+
+  mju_zero(ctrl, m->nu);
+  for (int i = 0; i < kLegs; ++i) {
+    Leg& leg = legs_[i];
+    mj_jacSite(m, data, jac_.data(), nullptr, leg.foot_site);
+    Eigen::Matrix3d j_leg;  // d foot / d (leg joints), world frame
+    for (int row = 0; row < 3; ++row)
+      for (int col = 0; col < 3; ++col) j_leg(row, col) = jac_[row * m->nv + leg.dof[col]];
+    Eigen::Vector3d tau;
+    if (leg.stance) {
+      const int k = static_cast<int>(std::find(stance_legs.begin(), stance_legs.begin() + n, i) - stance_legs.begin());
+      Eigen::Vector3d f = forces.segment<3>(3 * k);
+      f.z() = std::max(f.z(), options_.min_normal_force);
+      const double tangential = f.head<2>().norm();
+      if (tangential > options_.friction * f.z()) f.head<2>() *= options_.friction * f.z() / tangential;
+      tau = -j_leg.transpose() * f;
+      for (int j = 0; j < 3; ++j) tau(j) += data->qfrc_bias[leg.dof[j]];
+    } else {
+      const double tau_s = std::clamp((t - leg.swing_start) / swing_time, 0.0, 1.0);
+      if (t >= leg.next_plan && tau_s < 0.75) {
+        leg.target = planFoothold(data, leg, command, (1.0 - tau_s) * swing_time, probe);
+        leg.lift = swingLift(probe, leg, p.z() + 1.0, m->geom_size[3 * leg.foot_geom]);
+        leg.next_plan = t + 0.01;  // replan at 100 Hz: footholds follow the trunk's velocity
+      }
+      const SwingProfile profile = swingProfile(tau_s);
+      Eigen::Vector3d target_pos = leg.lift_off + (leg.target - leg.lift_off) * profile.along;
+      Eigen::Vector3d target_vel = (leg.target - leg.lift_off) * profile.along_rate / swing_time;
+      // Vertically: the straight line in time plus a bump that clears the terrain (see swingLift).
+      const double rise = leg.target.z() - kTouchdownDepth - leg.lift_off.z();
+      target_pos.z() = leg.lift_off.z() + rise * profile.height + leg.lift * profile.bump;
+      target_vel.z() = (rise * profile.height_rate + leg.lift * profile.bump_rate) / swing_time;
+      const Eigen::Vector3d foot(data->site_xpos + 3 * leg.foot_site);
+      Eigen::Vector3d foot_vel = Eigen::Vector3d::Zero();
+      for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < m->nv; ++col) foot_vel(row) += jac_[row * m->nv + col] * data->qvel[col];
+      const Eigen::Vector3d f = options_.kp_swing * (target_pos - foot) + options_.kd_swing * (target_vel - foot_vel);
+      tau = j_leg.transpose() * f;
+      for (int j = 0; j < 3; ++j) tau(j) += data->qfrc_bias[leg.dof[j]];  // hold the leg against gravity
+    }
+    for (int j = 0; j < 3; ++j) {
+      const int act = leg.actuator[j];
+      ctrl[act] = std::clamp(tau(j), m->actuator_ctrlrange[2 * act], m->actuator_ctrlrange[2 * act + 1]);
+    }
+  }
+}
+
+}  // namespace coral::sim

@@ -1,0 +1,98 @@
+#pragma once
+// A model-based trot that drives the quadruped with joint torques only.
+//
+//   stance legs: a desired trunk wrench (PD on height, attitude and horizontal velocity, plus gravity) is
+//                distributed over the stance feet by regularised least squares, clipped to the friction
+//                cone, and mapped to joint torques by tau = -J^T f (f: ground reaction on the foot);
+//   swing legs:  a Cartesian PD in the world frame tracks a swing curve from lift-off to a foothold chosen
+//                by a Raibert-style heuristic, placed on terrain probed under it and moved off step edges.
+//
+// It is part of the simulator, not of what the testbed scores, so it reads the true state from mjData and
+// the terrain from the compiled world (privileged knowledge, as the design allows).
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "sim/terrain_probe.hpp"
+
+namespace coral::sim {
+
+// What the route follower asks of the trot, in the world frame.
+struct GaitCommand {
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // desired horizontal trunk velocity (m/s)
+  double yaw = 0.0;                                   // desired heading (rad)
+  double yaw_rate = 0.0;                              // feed-forward heading rate (rad/s)
+  double height = 0.0;                                // desired trunk-centre height (world z, m)
+  double climb_rate = 0.0;                            // feed-forward rate of that height (m/s)
+  double pitch = 0.0;                                 // desired trunk pitch (rad, + nose down, about y)
+  bool walk = true;                                   // false: stand on all four feet
+};
+
+struct GaitOptions {
+  double period = 0.5;            // s, one trot cycle (paper robot: Spot trots at ~2 Hz)
+  double duty = 0.6;              // stance share of a cycle: a walking trot with short 4-foot phases
+  double swing_clearance = 0.09;  // m, swing foot over the terrain along its way (mid-swing)
+  double friction = 0.6;          // friction coefficient assumed when clipping stance forces
+  double min_normal_force = 5.0;  // N, keeps stance feet loaded
+  double edge_margin = 0.07;      // m, footholds keep this far from a drop (foot radius + margin)
+  double riser_margin = 0.11;     // m, and this far from a riser going up (the shank leans over it)
+  // Trunk PD gains (accelerations per unit error).
+  double kp_height = 250.0, kd_height = 30.0;
+  double kp_attitude = 250.0, kd_attitude = 25.0;
+  double kd_velocity = 8.0, ki_velocity = 6.0;
+  // Swing-foot Cartesian PD (N/m, N s/m).
+  double kp_swing = 2500.0, kd_swing = 40.0;
+  double raibert_gain = 0.08;     // s, foothold shift per m/s of velocity error
+};
+
+class GaitController {
+ public:
+  static constexpr int kLegs = 4;  // FL, FR, HL, HR
+
+  GaitController(const mjModel* model, GaitOptions options = {});
+
+  // Computes joint torques into ctrl (size nu) for the state in `data`, whose kinematics must be current
+  // (call between mj_step1 and mj_step2). `probe` gives terrain heights for footholds.
+  void compute(const mjData* data, const GaitCommand& command, const TerrainProbe& probe, mjtNum* ctrl);
+
+  bool inStance(int leg) const { return legs_[leg].stance; }
+  // True once every foot is down after a stop command (the robot stands still).
+  bool standing() const { return standing_; }
+
+ private:
+  struct Leg {
+    int foot_site = -1, foot_geom = -1, hip_body = -1;
+    std::array<int, 3> dof{};       // dof addresses of hip_x, hip_y, knee
+    std::array<int, 3> actuator{};  // actuator ids of the same joints
+    double phase_offset = 0.0;
+    bool stance = true;
+    double swing_start = 0.0;       // time of lift-off
+    Eigen::Vector3d lift_off = Eigen::Vector3d::Zero();
+    Eigen::Vector3d target = Eigen::Vector3d::Zero();
+    double lift = 0.0;              // m, height of the swing's bump over the straight path
+    double swing_cycle = -1.0;      // gait cycle of the current (or last) swing
+    bool touched = false;           // touched down before the scheduled end of swing
+    double next_plan = 0.0;         // time of the next foothold replanning
+  };
+
+  bool footTouching(const mjData* data, const Leg& leg) const;
+  Eigen::Vector3d planFoothold(const mjData* data, const Leg& leg, const GaitCommand& command,
+                               double time_to_touchdown, const TerrainProbe& probe) const;
+  double swingLift(const TerrainProbe& probe, const Leg& leg, double from_z, double foot_radius) const;
+  double clearSpot(const TerrainProbe& probe, Eigen::Vector2d xy, const Eigen::Vector2d& along, double from_z) const;
+
+  const mjModel* model_;
+  GaitOptions options_;
+  int trunk_body_ = -1;
+  double mass_ = 0.0;
+  Eigen::Matrix3d inertia_body_;  // composite inertia of the robot about the trunk centre, trunk frame
+  std::array<Leg, kLegs> legs_;
+  double gait_start_ = -1.0;      // time the current trot started (-1: standing)
+  bool standing_ = true;
+  Eigen::Vector2d velocity_integral_ = Eigen::Vector2d::Zero();  // integral of the velocity error (m)
+  std::vector<mjtNum> jac_;       // 3 x nv scratch
+};
+
+}  // namespace coral::sim

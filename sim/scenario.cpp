@@ -1,0 +1,657 @@
+#include "sim/scenario.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "sim/route.hpp"
+
+namespace coral::sim {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+std::string fmt(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+// One line: newlines and tabs in quoted user text must not break the message.
+std::string oneLine(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += ' ';
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+std::string kindOf(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Null: return "nothing";
+    case YAML::NodeType::Scalar: return "'" + oneLine(node.Scalar()) + "'";
+    default: return "nothing";
+  }
+}
+
+std::string joined(std::initializer_list<std::string_view> items) {
+  std::string out;
+  for (auto it = items.begin(); it != items.end(); ++it) {
+    if (it != items.begin()) out += ", ";
+    out += *it;
+  }
+  return out;
+}
+
+std::string rangeText(const YamlReader::Range& r) {
+  const bool has_lo = std::isfinite(r.lo);
+  const bool has_hi = std::isfinite(r.hi);
+  if (has_lo && has_hi) {
+    return std::string("must be in ") + (r.lo_open ? "(" : "[") + fmt(r.lo) + ", " + fmt(r.hi) +
+           (r.hi_open ? ")" : "]");
+  }
+  if (has_lo) return std::string("must be ") + (r.lo_open ? "> " : ">= ") + fmt(r.lo);
+  if (has_hi) return std::string("must be ") + (r.hi_open ? "< " : "<= ") + fmt(r.hi);
+  return "out of range";
+}
+
+bool inRange(double v, const YamlReader::Range& r) {
+  if (r.lo_open ? !(v > r.lo) : !(v >= r.lo)) return false;
+  if (r.hi_open ? !(v < r.hi) : !(v <= r.hi)) return false;
+  return true;
+}
+
+// Finds `key` in a map by iterating (never inserts, never touches zombie nodes).
+bool findKey(const YAML::Node& map, const std::string& key, YAML::Node* value) {
+  if (!map.IsMap()) return false;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    if (it->first.IsScalar() && it->first.Scalar() == key) {
+      if (value) *value = it->second;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+const char* toString(SegmentType type) {
+  switch (type) {
+    case SegmentType::Straight: return "straight";
+    case SegmentType::Turn: return "turn";
+    case SegmentType::Stairs: return "stairs";
+    case SegmentType::Ramp: return "ramp";
+    case SegmentType::Trail: return "trail";
+  }
+  return "?";
+}
+
+const char* toString(ActorType type) {
+  switch (type) {
+    case ActorType::Car: return "car";
+    case ActorType::Bus: return "bus";
+    case ActorType::Pedestrian: return "pedestrian";
+  }
+  return "?";
+}
+
+double Segment::heightChange() const {
+  switch (type) {
+    case SegmentType::Stairs: return (up ? 1.0 : -1.0) * steps * rise;
+    case SegmentType::Ramp:
+    case SegmentType::Trail: return length * std::tan(grade);
+    default: return 0.0;
+  }
+}
+
+double RouteSpec::length() const {
+  double total = 0.0;
+  for (const Segment& seg : segments) total += seg.length;
+  return total;
+}
+
+const GroundPatch* GroundSpec::patchAt(double s) const {
+  for (const GroundPatch& p : patches) {
+    if (s >= p.from && s < p.to) return &p;
+  }
+  return nullptr;
+}
+
+// ------------------------------------------------------------------------------------ YamlReader
+
+void YamlReader::fail(const YAML::Mark& mark, std::string_view key, std::string_view message) const {
+  std::ostringstream o;
+  o << filename_;
+  if (mark.line >= 0) o << ':' << mark.line + 1 << ':' << mark.column + 1;
+  o << ": ";
+  if (!key.empty()) o << "key '" << oneLine(key) << "': ";
+  o << oneLine(message);
+  throw ScenarioError(o.str());
+}
+
+void YamlReader::fail(const YAML::Node& node, std::string_view key, std::string_view message) const {
+  fail(node.IsDefined() ? node.Mark() : YAML::Mark::null_mark(), key, message);
+}
+
+SourceMark YamlReader::mark(const YAML::Node& node) {
+  if (!node.IsDefined()) return {};
+  const YAML::Mark m = node.Mark();
+  if (m.line < 0) return {};
+  return {m.line + 1, m.column + 1};
+}
+
+void YamlReader::checkKeys(const YAML::Node& node, std::string_view what,
+                           std::initializer_list<std::string_view> allowed) const {
+  expectMap(node, what);
+  std::set<std::string> seen;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    if (!it->first.IsScalar()) fail(it->first, what, "keys must be plain names");
+    const std::string& key = it->first.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      fail(it->first, key,
+           "unknown key in '" + std::string(what) + "' (allowed: " + joined(allowed) + ")");
+    }
+    if (!seen.insert(key).second) fail(it->first, key, "duplicate key");
+  }
+}
+
+void YamlReader::expectMap(const YAML::Node& node, std::string_view key) const {
+  if (!node.IsMap()) fail(node, key, "expected a map of keys (got " + kindOf(node) + ")");
+}
+
+void YamlReader::expectSequence(const YAML::Node& node, std::string_view key) const {
+  if (!node.IsSequence()) fail(node, key, "expected a list (got " + kindOf(node) + ")");
+}
+
+std::string YamlReader::singleKeyItem(const YAML::Node& item, std::string_view what,
+                                      std::initializer_list<std::string_view> allowed,
+                                      YAML::Node& body) const {
+  const std::string example = "each item must be a one-key map such as '- " +
+                              std::string(*allowed.begin()) + ": {...}'";
+  if (!item.IsMap() || item.size() != 1) fail(item, what, example + " (got " + kindOf(item) + ")");
+  auto it = item.begin();
+  if (!it->first.IsScalar()) fail(it->first, what, example);
+  const std::string key = it->first.Scalar();
+  if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+    fail(it->first, key, "unknown item in '" + std::string(what) + "' (allowed: " + joined(allowed) + ")");
+  }
+  body = it->second;
+  expectMap(body, key);
+  return key;
+}
+
+bool YamlReader::has(const YAML::Node& map, const std::string& key) const {
+  return findKey(map, key, nullptr);
+}
+
+YAML::Node YamlReader::child(const YAML::Node& map, const std::string& key) const {
+  YAML::Node value;
+  if (!findKey(map, key, &value)) fail(map, key, "missing (required)");
+  return value;
+}
+
+YAML::Node YamlReader::mapChild(const YAML::Node& map, const std::string& key) const {
+  YAML::Node value = child(map, key);
+  expectMap(value, key);
+  return value;
+}
+
+YAML::Node YamlReader::sequenceChild(const YAML::Node& map, const std::string& key) const {
+  YAML::Node value = child(map, key);
+  expectSequence(value, key);
+  return value;
+}
+
+double YamlReader::checkedNumber(const YAML::Node& value, const std::string& key, Range range) const {
+  double v = 0.0;
+  if (!value.IsScalar() || !YAML::convert<double>::decode(value, v)) {
+    fail(value, key, "expected a number (got " + kindOf(value) + ")");
+  }
+  if (!std::isfinite(v)) fail(value, key, "must be a finite number (got " + kindOf(value) + ")");
+  if (!inRange(v, range)) fail(value, key, rangeText(range) + " (got " + fmt(v) + ")");
+  return v;
+}
+
+double YamlReader::number(const YAML::Node& map, const std::string& key, Range range) const {
+  return checkedNumber(child(map, key), key, range);
+}
+
+double YamlReader::number(const YAML::Node& map, const std::string& key, double fallback,
+                          Range range) const {
+  YAML::Node value;
+  if (!findKey(map, key, &value)) return fallback;
+  return checkedNumber(value, key, range);
+}
+
+int YamlReader::integer(const YAML::Node& map, const std::string& key, Range range) const {
+  const YAML::Node value = child(map, key);
+  long long v = 0;
+  if (!value.IsScalar() || !YAML::convert<long long>::decode(value, v) ||
+      v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
+    fail(value, key, "expected an integer (got " + kindOf(value) + ")");
+  }
+  if (!inRange(static_cast<double>(v), range)) {
+    fail(value, key, rangeText(range) + " (got " + std::to_string(v) + ")");
+  }
+  return static_cast<int>(v);
+}
+
+int YamlReader::integer(const YAML::Node& map, const std::string& key, int fallback, Range range) const {
+  if (!has(map, key)) return fallback;
+  return integer(map, key, range);
+}
+
+std::uint64_t YamlReader::unsignedInteger(const YAML::Node& map, const std::string& key) const {
+  const YAML::Node value = child(map, key);
+  unsigned long long v = 0;
+  if (!value.IsScalar() || !YAML::convert<unsigned long long>::decode(value, v)) {
+    fail(value, key, "expected an unsigned integer (got " + kindOf(value) + ")");
+  }
+  return static_cast<std::uint64_t>(v);
+}
+
+bool YamlReader::boolean(const YAML::Node& map, const std::string& key, bool fallback) const {
+  YAML::Node value;
+  if (!findKey(map, key, &value)) return fallback;
+  bool v = false;
+  if (!value.IsScalar() || !YAML::convert<bool>::decode(value, v)) {
+    fail(value, key, "expected true or false (got " + kindOf(value) + ")");
+  }
+  return v;
+}
+
+std::string YamlReader::text(const YAML::Node& map, const std::string& key) const {
+  const YAML::Node value = child(map, key);
+  if (!value.IsScalar() || value.Scalar().empty()) {
+    fail(value, key, "expected a text (got " + kindOf(value) + ")");
+  }
+  return value.Scalar();
+}
+
+std::string YamlReader::text(const YAML::Node& map, const std::string& key,
+                             const std::string& fallback) const {
+  if (!has(map, key)) return fallback;
+  return text(map, key);
+}
+
+std::string YamlReader::choice(const YAML::Node& map, const std::string& key,
+                               std::initializer_list<std::string_view> choices) const {
+  const std::string v = text(map, key);
+  if (std::find(choices.begin(), choices.end(), v) == choices.end()) {
+    fail(child(map, key), key, "must be one of " + joined(choices) + " (got '" + v + "')");
+  }
+  return v;
+}
+
+std::string YamlReader::choice(const YAML::Node& map, const std::string& key, const std::string& fallback,
+                               std::initializer_list<std::string_view> choices) const {
+  if (!has(map, key)) return fallback;
+  return choice(map, key, choices);
+}
+
+// ---------------------------------------------------------------------------------- the parser
+
+namespace {
+
+using Range = YamlReader::Range;
+constexpr Range kPositive = YamlReader::kPositive;
+constexpr Range kNonNegative = YamlReader::kNonNegative;
+constexpr Range kSpeedRange{0.0, 3.0, true, false};
+constexpr Range kGradeRange{-45.0, 45.0, false, false};
+constexpr Range kYawRange{-360.0, 360.0, false, false};
+
+// Samples of the centre line closer than this in height count as "the same height".
+constexpr double kOverlapHeightTolerance = 0.05;  // m
+constexpr double kOverlapSampleStep = 0.1;        // m
+
+class ScenarioParser {
+ public:
+  explicit ScenarioParser(const std::string& filename) : r_(filename) {}
+
+  Scenario parse(const std::string& text) {
+    YAML::Node root;
+    try {
+      root = YAML::Load(text);
+    } catch (const YAML::ParserException& e) {
+      r_.fail(e.mark, "", "YAML syntax error: " + e.msg);
+    }
+    try {
+      return parseRoot(root);
+    } catch (const YAML::Exception& e) {  // anything yaml-cpp itself objects to
+      r_.fail(e.mark, "", "YAML error: " + e.msg);
+    }
+  }
+
+ private:
+  Scenario parseRoot(const YAML::Node& root) {
+    if (!root.IsDefined() || root.IsNull()) {
+      r_.fail(YAML::Mark(), "", "empty scenario: expected a map of keys (name, seed, duration, ...)");
+    }
+    // Top-level sections. A new section is one more name here and one more parse function below.
+    r_.checkKeys(root, "scenario",
+                 {"name", "seed", "duration", "speed", "route", "surroundings", "ground", "actors"});
+    Scenario sc;
+    sc.file = r_.filename();
+    sc.name = r_.text(root, "name");
+    sc.seed = r_.unsignedInteger(root, "seed");
+    sc.duration = r_.number(root, "duration", kPositive);
+    sc.speed = r_.number(root, "speed", kSpeedRange);
+    parseRoute(r_.mapChild(root, "route"), sc);
+    YAML::Node node;
+    if (findKey(root, "ground", &node)) parseGround(node, sc);
+    if (findKey(root, "surroundings", &node)) parseSurroundings(node, sc);
+    if (findKey(root, "actors", &node)) parseActors(node, sc);
+    return sc;
+  }
+
+  // ------------------------------------------------------------------------------------ route
+
+  void parseRoute(const YAML::Node& node, Scenario& sc) {
+    r_.checkKeys(node, "route", {"width", "segments"});
+    sc.route.width = r_.number(node, "width", Range{0.0, 10.0, true, false});
+    const YAML::Node segments = r_.sequenceChild(node, "segments");
+    if (segments.size() == 0) r_.fail(segments, "segments", "needs at least one segment");
+    double s0 = 0.0;
+    for (const YAML::Node& item : segments) {
+      Segment seg = parseSegment(item, sc);
+      seg.s0 = s0;
+      s0 += seg.length;
+      sc.route.segments.push_back(seg);
+    }
+    segment_nodes_.clear();
+    for (const YAML::Node& item : segments) segment_nodes_.push_back(item);
+    route_length_ = s0;
+    checkOverlap(sc);
+  }
+
+  Segment parseSegment(const YAML::Node& item, const Scenario& sc) {
+    YAML::Node b;
+    const std::string type =
+        r_.singleKeyItem(item, "segments", {"straight", "turn", "stairs", "ramp", "trail"}, b);
+    Segment seg;
+    seg.mark = YamlReader::mark(item);
+    if (type == "straight") {
+      r_.checkKeys(b, type, {"length", "speed"});
+      seg.type = SegmentType::Straight;
+      seg.length = r_.number(b, "length", kPositive);
+    } else if (type == "turn") {
+      r_.checkKeys(b, type, {"angle", "radius", "speed"});
+      seg.type = SegmentType::Turn;
+      const double angle = r_.number(b, "angle", Range{-360.0, 360.0, false, false});
+      if (angle == 0.0) r_.fail(r_.child(b, "angle"), "angle", "must not be 0 (a straight is a straight)");
+      seg.angle = angle * kDeg;
+      seg.radius = r_.number(b, "radius", kPositive);
+      if (seg.radius < 0.5 * sc.route.width) {
+        r_.fail(r_.child(b, "radius"), "radius",
+                "must be >= half the route width, " + fmt(0.5 * sc.route.width) + " (got " +
+                    fmt(seg.radius) + ")");
+      }
+      seg.length = seg.radius * std::abs(seg.angle);
+    } else if (type == "stairs") {
+      r_.checkKeys(b, type, {"direction", "steps", "rise", "run", "speed"});
+      seg.type = SegmentType::Stairs;
+      seg.up = r_.choice(b, "direction", {"up", "down"}) == "up";
+      seg.steps = r_.integer(b, "steps", Range{1.0, 1000.0, false, false});
+      seg.rise = r_.number(b, "rise", kPositive);
+      seg.run = r_.number(b, "run", kPositive);
+      if (seg.rise > seg.run) {
+        r_.fail(r_.child(b, "rise"), "rise",
+                "stairs steeper than 45 deg: rise must be <= run, " + fmt(seg.run) + " (got " +
+                    fmt(seg.rise) + ")");
+      }
+      seg.length = seg.steps * seg.run;
+      seg.grade = (seg.up ? 1.0 : -1.0) * std::atan(seg.rise / seg.run);
+    } else if (type == "ramp") {
+      r_.checkKeys(b, type, {"length", "grade", "speed"});
+      seg.type = SegmentType::Ramp;
+      seg.length = r_.number(b, "length", kPositive);
+      seg.grade = r_.number(b, "grade", kGradeRange) * kDeg;
+    } else {  // trail
+      r_.checkKeys(b, type, {"length", "roughness", "grade", "wavelength", "speed"});
+      seg.type = SegmentType::Trail;
+      seg.length = r_.number(b, "length", kPositive);
+      seg.roughness = r_.number(b, "roughness", Range{0.0, 0.5, false, false});
+      seg.grade = r_.number(b, "grade", 0.0, kGradeRange) * kDeg;
+      seg.wavelength = r_.number(b, "wavelength", 1.0, Range{0.05, 100.0, false, false});
+    }
+    seg.speed = r_.number(b, "speed", sc.speed, kSpeedRange);
+    return seg;
+  }
+
+  // Samples the centre line; two samples far apart along the route whose walkable bands overlap in xy
+  // (centre lines closer than the width) at heights differing by more than a few cm cannot both be
+  // solid terrain: that is an error at the later segment.
+  void checkOverlap(const Scenario& sc) {
+    const Route route(sc);
+    const double L = route.length();
+    const double w = sc.route.width;
+    const double min_ds = std::max(3.0, 2.0 * w);
+    const int n = static_cast<int>(std::floor(L / kOverlapSampleStep)) + 1;
+    std::vector<RoutePoint> pts;
+    std::vector<double> ss;
+    pts.reserve(n + 1);
+    for (int i = 0; i < n; ++i) {
+      ss.push_back(i * kOverlapSampleStep);
+      pts.push_back(route.at(ss.back()));
+    }
+    if (L - ss.back() > 1e-9) {
+      ss.push_back(L);
+      pts.push_back(route.at(L));
+    }
+    const std::size_t count = pts.size();
+    for (std::size_t j = 0; j < count; ++j) {
+      for (std::size_t i = 0; i < j && ss[j] - ss[i] > min_ds; ++i) {
+        const Eigen::Vector3d d = pts[j].position - pts[i].position;
+        if (d.head<2>().norm() >= w) continue;
+        if (std::abs(d.z()) <= kOverlapHeightTolerance) continue;
+        const Segment& a = sc.route.segments[pts[i].segment];
+        const Segment& b = sc.route.segments[pts[j].segment];
+        std::ostringstream msg;
+        msg.precision(3);
+        msg << "the route overlaps itself at different heights: segment " << pts[j].segment + 1 << " ("
+            << toString(b.type) << ", line " << b.mark.line << ") at s = " << ss[j] << " m comes within "
+            << d.head<2>().norm() << " m of segment " << pts[i].segment + 1 << " (" << toString(a.type)
+            << ", line " << a.mark.line << ") at s = " << ss[i] << " m, " << std::abs(d.z())
+            << " m higher or lower (route width " << w << " m)";
+        r_.fail(segment_nodes_[pts[j].segment], "segments", msg.str());
+      }
+    }
+  }
+
+  // Arc length value inside the route.
+  double arc(const YAML::Node& map, const std::string& key) const {
+    const double v = r_.number(map, key);
+    if (v < 0.0 || v > route_length_ + 1e-9) {
+      r_.fail(r_.child(map, key), key,
+              "must be on the route, in [0, " + fmt(route_length_) + "] m (got " + fmt(v) + ")");
+    }
+    return v;
+  }
+
+  // `from` and `to` of a span along the route.
+  void span(const YAML::Node& map, double& from, double& to) const {
+    from = arc(map, "from");
+    to = arc(map, "to");
+    if (!(to > from)) r_.fail(r_.child(map, "to"), "to", "must be > from, " + fmt(from) + " (got " + fmt(to) + ")");
+  }
+
+  // ----------------------------------------------------------------------------------- ground
+
+  void parseGround(const YAML::Node& node, Scenario& sc) {
+    r_.checkKeys(node, "ground", {"friction", "patches"});
+    sc.ground.friction = r_.number(node, "friction", 1.0, Range{0.0, 10.0, true, false});
+    YAML::Node patches;
+    if (!findKey(node, "patches", &patches)) return;
+    r_.expectSequence(patches, "patches");
+    for (const YAML::Node& item : patches) {
+      r_.checkKeys(item, "patches", {"from", "to", "friction", "soft"});
+      GroundPatch p;
+      p.mark = YamlReader::mark(item);
+      span(item, p.from, p.to);
+      if (!r_.has(item, "friction") && !r_.has(item, "soft")) {
+        r_.fail(item, "patches", "a patch needs 'friction' or 'soft'");
+      }
+      p.friction = r_.number(item, "friction", sc.ground.friction, Range{0.0, 10.0, true, false});
+      p.soft = r_.boolean(item, "soft", false);
+      for (const GroundPatch& q : sc.ground.patches) {
+        if (p.from < q.to && q.from < p.to) {
+          r_.fail(r_.child(item, "from"), "from",
+                  "patch [" + fmt(p.from) + ", " + fmt(p.to) + "] overlaps the patch at line " +
+                      std::to_string(q.mark.line) + " [" + fmt(q.from) + ", " + fmt(q.to) + "]");
+        }
+      }
+      sc.ground.patches.push_back(p);
+    }
+    std::sort(sc.ground.patches.begin(), sc.ground.patches.end(),
+              [](const GroundPatch& a, const GroundPatch& b) { return a.from < b.from; });
+  }
+
+  // ----------------------------------------------------------------------------- surroundings
+
+  void parseSurroundings(const YAML::Node& node, Scenario& sc) {
+    r_.expectSequence(node, "surroundings");
+    Surroundings& out = sc.surroundings;
+    for (const YAML::Node& item : node) {
+      YAML::Node b;
+      const std::string type = r_.singleKeyItem(
+          item, "surroundings", {"wall", "partition", "pillar", "tree", "parked_car", "ceiling"}, b);
+      const SourceMark mark = YamlReader::mark(item);
+      if (type == "wall") {
+        r_.checkKeys(b, type, {"from", "to", "offset", "height", "thickness"});
+        WallSpec w;
+        span(b, w.from, w.to);
+        w.offset = r_.number(b, "offset");
+        w.height = r_.number(b, "height", kPositive);
+        w.thickness = r_.number(b, "thickness", 0.15, kPositive);
+        w.mark = mark;
+        // Along a turn, the wall's inner face must stay outside the turn's centre.
+        for (const Segment& seg : sc.route.segments) {
+          if (seg.type != SegmentType::Turn || seg.s0 >= w.to || seg.s0 + seg.length <= w.from) continue;
+          const double inner = seg.angle > 0.0 ? seg.radius - (w.offset + 0.5 * w.thickness)
+                                               : seg.radius + (w.offset - 0.5 * w.thickness);
+          if (inner < 0.0) {
+            r_.fail(r_.child(b, "offset"), "offset",
+                    "the wall would pass the centre of the turn at s = " + fmt(seg.s0) + " (radius " +
+                        fmt(seg.radius) + " m) (got " + fmt(w.offset) + ")");
+          }
+        }
+        out.walls.push_back(w);
+      } else if (type == "partition") {
+        r_.checkKeys(b, type, {"s", "offset", "length", "height", "thickness", "yaw"});
+        PartitionSpec p;
+        p.s = arc(b, "s");
+        p.offset = r_.number(b, "offset");
+        p.length = r_.number(b, "length", kPositive);
+        p.height = r_.number(b, "height", kPositive);
+        p.thickness = r_.number(b, "thickness", 0.1, kPositive);
+        p.yaw = r_.number(b, "yaw", 0.0, kYawRange) * kDeg;
+        p.mark = mark;
+        out.partitions.push_back(p);
+      } else if (type == "pillar") {
+        r_.checkKeys(b, type, {"s", "offset", "radius", "height"});
+        PillarSpec p;
+        p.s = arc(b, "s");
+        p.offset = r_.number(b, "offset");
+        p.radius = r_.number(b, "radius", kPositive);
+        p.height = r_.number(b, "height", kPositive);
+        p.mark = mark;
+        out.pillars.push_back(p);
+      } else if (type == "tree") {
+        r_.checkKeys(b, type, {"s", "offset", "radius", "height", "crown"});
+        TreeSpec t;
+        t.s = arc(b, "s");
+        t.offset = r_.number(b, "offset");
+        t.radius = r_.number(b, "radius", kPositive);
+        t.height = r_.number(b, "height", kPositive);
+        t.crown = r_.number(b, "crown", 0.0, kNonNegative);
+        t.mark = mark;
+        out.trees.push_back(t);
+      } else if (type == "parked_car") {
+        r_.checkKeys(b, type, {"s", "offset", "yaw", "type"});
+        ParkedCarSpec c;
+        c.s = arc(b, "s");
+        c.offset = r_.number(b, "offset");
+        c.yaw = r_.number(b, "yaw", 0.0, kYawRange) * kDeg;
+        c.type = r_.choice(b, "type", "car", {"car", "bus"}) == "bus" ? ActorType::Bus : ActorType::Car;
+        c.mark = mark;
+        out.parked_cars.push_back(c);
+      } else {  // ceiling
+        r_.checkKeys(b, type, {"from", "to", "height", "thickness", "width"});
+        CeilingSpec c;
+        span(b, c.from, c.to);
+        c.height = r_.number(b, "height", kPositive);
+        c.thickness = r_.number(b, "thickness", 0.2, kPositive);
+        c.width = r_.number(b, "width", sc.route.width + 2.0, kPositive);
+        c.mark = mark;
+        out.ceilings.push_back(c);
+      }
+    }
+  }
+
+  // ----------------------------------------------------------------------------------- actors
+
+  void parseActors(const YAML::Node& node, Scenario& sc) {
+    r_.expectSequence(node, "actors");
+    for (const YAML::Node& item : node) {
+      r_.checkKeys(item, "actors", {"type", "path", "speed", "start", "repeat", "loop"});
+      ActorSpec a;
+      a.mark = YamlReader::mark(item);
+      const std::string type = r_.choice(item, "type", {"car", "bus", "pedestrian"});
+      a.type = type == "car" ? ActorType::Car : type == "bus" ? ActorType::Bus : ActorType::Pedestrian;
+      const YAML::Node path = r_.sequenceChild(item, "path");
+      if (path.size() < 2) r_.fail(path, "path", "needs at least 2 points (got " + std::to_string(path.size()) + ")");
+      for (const YAML::Node& pt : path) {
+        r_.checkKeys(pt, "path", {"s", "offset"});
+        PathPoint p{arc(pt, "s"), r_.number(pt, "offset")};
+        if (!a.path.empty() && a.path.back().s == p.s && a.path.back().offset == p.offset) {
+          r_.fail(pt, "path", "repeats the previous point");
+        }
+        a.path.push_back(p);
+      }
+      a.speed = r_.number(item, "speed", Range{0.0, 50.0, true, false});
+      a.start = r_.number(item, "start", 0.0, kNonNegative);
+      a.repeat = r_.integer(item, "repeat", 0, Range{-1.0, 1e6, false, false});
+      a.loop = r_.boolean(item, "loop", false);
+      sc.actors.push_back(a);
+    }
+  }
+
+  YamlReader r_;
+  std::vector<YAML::Node> segment_nodes_;
+  double route_length_ = 0.0;
+};
+
+}  // namespace
+
+Scenario parseScenario(const std::string& text, const std::string& filename) {
+  ScenarioParser parser(filename);
+  return parser.parse(text);
+}
+
+Scenario loadScenario(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw ScenarioError(path + ": cannot open scenario file (" + std::strerror(errno) + ")");
+  }
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return parseScenario(buffer.str(), path);
+}
+
+}  // namespace coral::sim

@@ -1,0 +1,182 @@
+#include "sim/simulation.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace coral::sim {
+namespace {
+
+double yawOf(const mjtNum* q) {  // w x y z
+  return std::atan2(2.0 * (q[0] * q[3] + q[1] * q[2]), 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]));
+}
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+Simulation::Simulation(World& world, SimulationOptions options)
+    : world_(world),
+      options_(options),
+      controller_(world.model(), options.gait),
+      follower_(world.route(), options.follower),
+      probe_(world.model(), world.data()) {
+  const mjModel* m = world.model();
+  trunk_body_ = mj_name2id(m, mjOBJ_BODY, "trunk");
+  shank_geom_.assign(m->ngeom, 0);
+  body_geom_.assign(m->ngeom, 0);
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->body_rootid[m->geom_bodyid[g]] != trunk_body_) continue;  // not part of the robot
+    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    const std::string n = name ? name : "";
+    if (endsWith(n, "_foot")) continue;
+    (endsWith(n, "_shank") ? shank_geom_ : body_geom_)[g] = 1;
+  }
+}
+
+bool Simulation::step() {
+  const mjModel* m = world_.model();
+  mjData* d = world_.data();
+  world_.actors().update(d->time, d);
+  mj_step1(m, d);
+  const Eigen::Vector3d p(d->xpos + 3 * trunk_body_);
+  const GaitCommand command = follower_.command(d->time, m->opt.timestep, p, yawOf(d->xquat + 4 * trunk_body_));
+  controller_.compute(d, command, probe_, d->ctrl);
+  mj_step2(m, d);
+  shank_touching_ = false;
+  for (int i = 0; i < d->ncon; ++i)
+    if (shank_geom_[d->contact[i].geom1] || shank_geom_[d->contact[i].geom2]) shank_touching_ = true;
+  if (!fall_) fall_ = checkFall();
+  return !fall_;
+}
+
+std::optional<Fall> Simulation::checkFall() const {
+  const mjModel* m = world_.model();
+  const mjData* d = world_.data();
+  const Eigen::Vector3d p(d->xpos + 3 * trunk_body_);
+  const double t = d->time - m->opt.timestep;  // the kinematics are those of the step's start
+  const double s = follower_.progress();
+  auto fell = [&](std::string reason) { return Fall{t, p, s, std::move(reason)}; };
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    const int g = body_geom_[c.geom1] ? c.geom1 : body_geom_[c.geom2] ? c.geom2 : -1;
+    if (g < 0) continue;
+    const int other = g == c.geom1 ? c.geom2 : c.geom1;
+    const char* a = mj_id2name(m, mjOBJ_GEOM, g);
+    const char* b = mj_id2name(m, mjOBJ_GEOM, other);
+    return fell(std::string(a ? a : "robot") + " touched " + (b ? b : "the world"));
+  }
+  const double surface = world_.route().at(s).position.z();
+  if (p.z() - surface < options_.fall.min_trunk_height) {
+    char text[96];
+    std::snprintf(text, sizeof(text), "trunk %.2f m over the route surface", p.z() - surface);
+    return fell(text);
+  }
+  const double up_z = d->xmat[9 * trunk_body_ + 8];  // world z component of the trunk's z axis
+  const double grade = std::abs(world_.route().at(s).grade);
+  if (std::acos(std::clamp(up_z, -1.0, 1.0)) > options_.fall.max_tilt + grade) return fell("trunk tilted over");
+  return std::nullopt;
+}
+
+RunSummary Simulation::run(double duration, const std::string& out_dir,
+                           const std::function<void(const Simulation&)>& progress) {
+  const mjModel* m = world_.model();
+  const mjData* d = world_.data();
+  std::optional<GroundTruthWriter> truth;
+  if (!out_dir.empty()) truth.emplace(m, out_dir);
+
+  RunSummary summary;
+  summary.scenario = world_.scenario().name;
+  summary.seed = world_.scenario().seed;
+  summary.timestep = m->opt.timestep;
+  summary.route_length = world_.route().length();
+  double speed_sq = 0.0, heading_sq = 0.0, lateral_sq = 0.0, walking_time = 0.0, distance_xy = 0.0;
+  double z_min = d->xpos[3 * trunk_body_ + 2], z_max = z_min;
+  double surface_prev = world_.route().at(0.0).position.z();
+  Eigen::Vector3d previous(d->xpos + 3 * trunk_body_);
+  double finished_at = -1.0, next_progress = 1.0;
+
+  const long max_steps = std::lround(duration / m->opt.timestep);  // count steps: time sums drift
+  while (summary.steps < max_steps) {
+    const bool alive = step();
+    ++summary.steps;
+    if (truth) truth->record(d);
+    if (shank_touching_) ++summary.shank_contact_steps;
+    const Eigen::Vector3d p(d->xpos + 3 * trunk_body_);
+    summary.distance_walked += (p - previous).norm();
+    distance_xy += (p - previous).head<2>().norm();
+    previous = p;
+    z_min = std::min(z_min, p.z()), z_max = std::max(z_max, p.z());
+    const double surface = world_.route().at(follower_.progress()).position.z();
+    summary.elevation_gain += std::max(0.0, surface - surface_prev);
+    surface_prev = surface;
+    if (follower_.commandedSpeed() > 0.1) {
+      const double dt = m->opt.timestep;
+      mjtNum v6[6];
+      mj_objectVelocity(m, d, mjOBJ_BODY, trunk_body_, v6, 0);
+      const double speed = std::hypot(v6[3], v6[4]);
+      speed_sq += dt * std::pow(speed - follower_.commandedSpeed(), 2);
+      heading_sq += dt * std::pow(follower_.headingError(), 2);
+      lateral_sq += dt * std::pow(follower_.lateralError(), 2);
+      summary.lateral_max = std::max(summary.lateral_max, std::abs(follower_.lateralError()));
+      walking_time += dt;
+    }
+    if (!alive) break;
+    if (follower_.finished() && finished_at < 0.0) finished_at = d->time;
+    if (finished_at >= 0.0 && d->time - finished_at >= options_.extra_time) break;
+    if (progress && d->time >= next_progress) {
+      progress(*this);
+      next_progress += 1.0;
+    }
+  }
+  if (truth) truth->flush();
+
+  summary.duration = d->time;
+  summary.progress = follower_.progress();
+  summary.completed = follower_.finished() && !fall_;
+  summary.fall = fall_;
+  summary.elevation_range = z_max - z_min;
+  summary.mean_speed = finished_at > 0.0 ? distance_xy / std::max(1e-9, walking_time) : distance_xy / std::max(1e-9, d->time);
+  const Eigen::Vector3d end = world_.route().at(world_.route().length()).position;
+  summary.end_distance = (previous - end).head<2>().norm();
+  if (walking_time > 0.0) {
+    summary.speed_rmse = std::sqrt(speed_sq / walking_time);
+    summary.heading_rmse = std::sqrt(heading_sq / walking_time);
+    summary.lateral_rmse = std::sqrt(lateral_sq / walking_time);
+  }
+  return summary;
+}
+
+void writeSummary(const RunSummary& s, const std::string& path) {
+  std::ofstream out(path, std::ios::trunc);
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  char buffer[4096];
+  std::snprintf(buffer, sizeof(buffer),
+                "{\n"
+                "  \"scenario\": \"%s\",\n  \"seed\": %llu,\n  \"duration_s\": %.3f,\n  \"timestep_s\": %g,\n"
+                "  \"route_length_m\": %.3f,\n  \"progress_m\": %.3f,\n  \"completed\": %s,\n"
+                "  \"distance_walked_m\": %.3f,\n  \"elevation_gain_m\": %.3f,\n  \"elevation_range_m\": %.3f,\n"
+                "  \"mean_speed_mps\": %.4f,\n  \"end_distance_m\": %.3f,\n"
+                "  \"speed_rmse_mps\": %.4f,\n  \"heading_rmse_deg\": %.3f,\n  \"lateral_rmse_m\": %.4f,\n"
+                "  \"lateral_max_m\": %.4f,\n  \"shank_contact_steps\": %ld,\n  \"steps\": %ld,\n",
+                s.scenario.c_str(), static_cast<unsigned long long>(s.seed), s.duration, s.timestep, s.route_length,
+                s.progress, s.completed ? "true" : "false", s.distance_walked, s.elevation_gain, s.elevation_range,
+                s.mean_speed, s.end_distance, s.speed_rmse, s.heading_rmse * 180.0 / M_PI, s.lateral_rmse,
+                s.lateral_max, s.shank_contact_steps, s.steps);
+  out << buffer;
+  if (s.fall) {
+    std::snprintf(buffer, sizeof(buffer),
+                  "  \"fell\": true,\n  \"fall\": {\"time_s\": %.3f, \"x\": %.3f, \"y\": %.3f, \"z\": %.3f, \"s_m\": %.3f, "
+                  "\"reason\": \"%s\"}\n}\n",
+                  s.fall->time, s.fall->position.x(), s.fall->position.y(), s.fall->position.z(), s.fall->s,
+                  s.fall->reason.c_str());
+    out << buffer;
+  } else {
+    out << "  \"fell\": false\n}\n";
+  }
+}
+
+}  // namespace coral::sim

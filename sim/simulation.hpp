@@ -1,0 +1,92 @@
+#pragma once
+// The step loop of `coral sim`: physics, the gait controller following the route, the actors, the ground
+// truth, and the watch for falls. Sensors (a later layer) read the same loop through `observer`.
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "sim/gait_controller.hpp"
+#include "sim/ground_truth.hpp"
+#include "sim/route_follower.hpp"
+#include "sim/terrain_probe.hpp"
+#include "sim/world.hpp"
+
+namespace coral::sim {
+
+struct FallCheckOptions {
+  double min_trunk_height = 0.25;  // m, trunk centre over the route surface
+  double max_tilt = 1.0;           // rad between the trunk's z axis and world z beyond the surface slope
+};
+
+// Why and where a run fell.
+struct Fall {
+  double time = 0.0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double s = 0.0;      // route arc length reached
+  std::string reason;  // e.g. "trunk touched the terrain", "trunk 0.21 m over the surface"
+};
+
+struct RunSummary {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  double duration = 0.0;          // simulated time (s)
+  double timestep = 0.0;          // physics step (s)
+  double route_length = 0.0;      // m
+  double progress = 0.0;          // route arc length reached (m)
+  double distance_walked = 0.0;   // m, 3-D path length of the trunk
+  double elevation_gain = 0.0;    // m, summed climbs of the trunk's height over the surface-following path
+  double elevation_range = 0.0;   // m, highest minus lowest trunk height
+  double mean_speed = 0.0;        // m/s, horizontal, over the walking time
+  double end_distance = 0.0;      // m, trunk to the route's end at the last instant (horizontal)
+  bool completed = false;         // reached the end of the route
+  std::optional<Fall> fall;
+  // Tracking of the controller, over walking time (commanded speed > 0.1 m/s).
+  double speed_rmse = 0.0;        // m/s, horizontal speed against the commanded speed
+  double heading_rmse = 0.0;      // rad, trunk heading against the route heading
+  double lateral_rmse = 0.0;      // m, trunk off the centre line
+  double lateral_max = 0.0;       // m
+  long shank_contact_steps = 0;   // physics steps with a shank touching anything (grazing a step nose)
+  long steps = 0;
+};
+
+struct SimulationOptions {
+  GaitOptions gait;
+  RouteFollowerOptions follower;
+  FallCheckOptions fall;
+  double extra_time = 1.0;  // s to keep simulating after the route is done (the robot stands)
+};
+
+class Simulation {
+ public:
+  Simulation(World& world, SimulationOptions options = {});
+
+  // Runs until the route is done (plus extra_time), a fall, or `duration` of simulated time. Writes the
+  // ground truth into `out_dir` when given. `progress(t)` is called about once per simulated second.
+  RunSummary run(double duration, const std::string& out_dir = "",
+                 const std::function<void(const Simulation&)>& progress = {});
+
+  // One physics step with the controller (for benchmarks and sensors). Returns false once fallen.
+  bool step();
+
+  const World& world() const { return world_; }
+  const RouteFollower& follower() const { return follower_; }
+  double time() const { return world_.data()->time; }
+
+ private:
+  std::optional<Fall> checkFall() const;
+
+  World& world_;
+  SimulationOptions options_;
+  GaitController controller_;
+  RouteFollower follower_;
+  TerrainProbe probe_;
+  int trunk_body_ = -1;
+  std::vector<char> shank_geom_, body_geom_;  // per geom: is a shank / is another non-foot robot geom
+  std::optional<Fall> fall_;
+  bool shank_touching_ = false;
+};
+
+// Writes summary.json into dir.
+void writeSummary(const RunSummary& summary, const std::string& path);
+
+}  // namespace coral::sim

@@ -1,0 +1,907 @@
+// World building: one MJCF document generated from the scenario, compiled through a MuJoCo VFS
+// together with the robot's MJCF.
+//
+// Terrain (group 0, priority 1 so that the terrain's friction, solref and solimp are the ones used in
+// foot contacts, condim 3):
+//   - a base plane 2 cm below the lowest terrain point (lowest route height minus the roughest trail's
+//     roughness), so that feet standing on the route touch only the route's own pieces and a friction
+//     patch is never mixed with the plane's friction;
+//   - every route piece a solid, the full route width wide, from 0.1 m below the base plane up to its
+//     walking surface. Only its top 0.25 m collides (contype = conaffinity = 1, in tiles at most 4 m
+//     long); the fill below is drawn and hit by rays but does not collide (contype = conaffinity = 0),
+//     which keeps MuJoCo's collision work small. Straights are boxes; stairs one box per tread; ramps a
+//     tilted slab whose top face is the ramp surface, over a tilted fill and a filler up to the ramp's
+//     low end; turns overlapping boxes (at most 10 degrees each, the first aligned with the turn's entry
+//     and the last with its exit so that none pokes past the turn's ends) that are invisible (alpha 0:
+//     not drawn, not hit by mj_ray) because their overlapping tops would flicker, under exact tiles of
+//     the arc (3-degree convex mesh prisms, not colliding) that are drawn and hit by rays at the same
+//     height; trails one MuJoCo height field each (grid at most 8 cm and wavelength / 8);
+//   - pieces are split at ground patch boundaries, each with its own friction / softness;
+//   - a pad of 1.5 m before the start and after the end of the route (the robot's hind feet stand
+//     behind s = 0), left out when the route is a loop that closes on its start.
+// Trail height fields: the mean surface (the route's grade) plus smooth value noise of peak amplitude
+// `roughness` on a square lattice of spacing `wavelength`, quintic-interpolated, tapered to zero over
+// the first and last min(1 m, length / 4); lattice values come from std::mt19937_64 seeded with the
+// scenario seed mixed with the segment index (bit-for-bit deterministic).
+// Surroundings are group-2 static geoms (they collide with the robot); walls and ceilings along turns are
+// exact convex mesh tiles of the arc. Actors are group-3 mocap bodies.
+// Bodies (see MjcfBuilder::openBody): the plane in the world body, colliding static geoms in one static
+// body per route segment ("static_segK", "static_segK_hfield"), drawn-only geoms in "static_drawn",
+// parked cars in "parkedN", actors in "actor_N"; collisions between any two of these are excluded.
+#include "sim/world.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cctype>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+namespace coral::sim {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kPlaneBelowTerrain = 0.02;  // m, base plane below the lowest terrain point
+constexpr double kBelowBase = 0.1;           // m, terrain solids reach this far below the base plane
+constexpr double kTurnPiece = 10.0 * kPi / 180.0;  // rad, largest arc per turn box
+constexpr double kTurnTile = 3.0 * kPi / 180.0;    // rad, largest arc per drawn turn tile (chord error
+                                                   // 0.34 mm per metre of radius)
+constexpr double kSlopePiece = 0.5;          // m, longest wall/ceiling piece along ramps and trails
+constexpr double kPadLength = 1.5;           // m, terrain before the start and after the end
+constexpr double kSlabDepth = 0.5;           // m, depth of the colliding top layer of terrain solids (>= 2 stair rises)
+constexpr double kTileLength = 4.0;          // m, longest colliding terrain tile along the route
+constexpr double kFootPenetration = 0.0005;  // m, initial foot penetration (so the feet are in contact)
+constexpr double kHfieldStep = 0.08;         // m, largest height field grid spacing (and at most wavelength / 8)
+// Static bodies do not move, but MuJoCo still wants a mass for a body whose geoms have none (height
+// fields); a token one keeps the compiler from deriving tonnes from the terrain's volume.
+constexpr const char* kStaticInertial = "      <inertial pos=\"0 0 0\" mass=\"0.001\" diaginertia=\"1e-6 1e-6 1e-6\"/>\n";
+
+const char* const kLegs[] = {"FL", "FR", "HL", "HR"};
+constexpr double kStandHipX = 0.0;
+constexpr double kStandHipY = 0.745;
+constexpr double kStandKnee = -1.49;
+
+[[noreturn]] void fail(const Scenario& sc, const SourceMark& mark, const std::string& key,
+                       const std::string& message) {
+  std::ostringstream o;
+  o << sc.file;
+  if (mark.line > 0) o << ':' << mark.line << ':' << mark.column;
+  o << ": ";
+  if (!key.empty()) o << "key '" << key << "': ";
+  o << message;
+  throw ScenarioError(o.str());
+}
+
+std::string num(double v) {
+  std::ostringstream o;
+  o.precision(10);
+  o << (std::abs(v) < 1e-12 ? 0.0 : v);
+  return o.str();
+}
+std::string v3(const Eigen::Vector3d& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
+std::string quat(double yaw, double pitch = 0.0) {
+  const Eigen::Quaterniond q =
+      Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY());
+  return num(q.w()) + " " + num(q.x()) + " " + num(q.y()) + " " + num(q.z());
+}
+
+// A box's footprint: centre, half extents along its own x (yaw direction) and y, yaw.
+struct Footprint {
+  Eigen::Vector2d centre;
+  double hx = 0.0, hy = 0.0, yaw = 0.0;
+};
+
+// One segment's geometry in the world, reconstructed from the route.
+struct SegmentFrame {
+  const Segment* seg = nullptr;
+  int index = 0;
+  Eigen::Vector2d p0;  // start point (xy)
+  double z0 = 0.0;     // surface height at the start, before any riser
+  double h0 = 0.0;     // heading at the start
+  Eigen::Vector2d t0, n0;
+  Eigen::Vector2d centre;  // turns
+  double sgn = 1.0;        // turns: +1 left, -1 right
+
+  SegmentFrame(const Route& route, const Segment& s, int i) : seg(&s), index(i) {
+    const RoutePoint rp = route.at(s.s0);
+    p0 = rp.position.head<2>();
+    h0 = rp.heading;
+    z0 = rp.position.z();
+    if (s.type == SegmentType::Stairs) z0 -= (s.up ? 1.0 : -1.0) * s.rise;  // at(s0) is the first tread
+    t0 = Eigen::Vector2d(std::cos(h0), std::sin(h0));
+    n0 = Eigen::Vector2d(-t0.y(), t0.x());
+    if (s.type == SegmentType::Turn) {
+      sgn = s.angle > 0.0 ? 1.0 : -1.0;
+      centre = p0 + sgn * s.radius * n0;
+    }
+  }
+
+  int tread(double u) const {
+    return std::min(seg->steps, static_cast<int>(std::floor(u / seg->run + 1e-9)) + 1);
+  }
+  // Mean walking surface height at u along the segment (stairs: the tread).
+  double surface(double u) const {
+    switch (seg->type) {
+      case SegmentType::Stairs: return z0 + (seg->up ? 1.0 : -1.0) * seg->rise * tread(u);
+      case SegmentType::Ramp:
+      case SegmentType::Trail: return z0 + u * std::tan(seg->grade);
+      default: return z0;
+    }
+  }
+
+  // Box footprints covering the band [ua, ub] x [lat_lo, lat_hi] (lateral + left) of this segment.
+  // Returns false when the band crosses the centre of a turn, unless clamp_inner, which then cuts the
+  // band at the centre.
+  bool footprints(double ua, double ub, double lat_lo, double lat_hi, std::vector<Footprint>& out,
+                  bool clamp_inner = false) const {
+    if (seg->type != SegmentType::Turn) {
+      Footprint f;
+      f.centre = p0 + 0.5 * (ua + ub) * t0 + 0.5 * (lat_lo + lat_hi) * n0;
+      f.hx = 0.5 * (ub - ua);
+      f.hy = 0.5 * (lat_hi - lat_lo);
+      f.yaw = h0;
+      out.push_back(f);
+      return true;
+    }
+    const double R = seg->radius;
+    // Radius about the turn centre of the band's edges: lateral + left, the centre is on the left of
+    // a left turn.
+    const double rho_lo = sgn > 0 ? R - lat_hi : R + lat_lo;
+    const double rho_hi = sgn > 0 ? R - lat_lo : R + lat_hi;
+    if (rho_lo < -1e-9 && !clamp_inner) return false;
+    const double phi_a = ua / R, phi_b = ub / R;
+    const int n = std::max(2, static_cast<int>(std::ceil((phi_b - phi_a) / kTurnPiece)));
+    for (int k = 0; k < n; ++k) {
+      const double fa = phi_a + (phi_b - phi_a) * k / n;
+      const double fb = phi_a + (phi_b - phi_a) * (k + 1) / n;
+      const double alpha = k == 0 ? fa : k == n - 1 ? fb : 0.5 * (fa + fb);
+      const double dmin = fa - alpha, dmax = fb - alpha;
+      // Bounding box of the annular sector in the frame (tangent, outward radial) at alpha.
+      double tmin = std::numeric_limits<double>::infinity(), tmax = -tmin;
+      for (double rho : {rho_lo, rho_hi}) {
+        for (double d : {dmin, dmax}) {
+          tmin = std::min(tmin, rho * std::sin(d));
+          tmax = std::max(tmax, rho * std::sin(d));
+        }
+      }
+      const double rmin = std::max(0.0, rho_lo) * std::min(std::cos(dmin), std::cos(dmax));
+      const double rmax = (dmin <= 0.0 && dmax >= 0.0) ? rho_hi : rho_hi * std::max(std::cos(dmin), std::cos(dmax));
+      const double h = h0 + sgn * alpha;
+      const Eigen::Vector2d t(std::cos(h), std::sin(h));
+      const Eigen::Vector2d e = sgn * Eigen::Vector2d(std::sin(h), -std::cos(h));  // outward radial
+      Footprint f;
+      f.centre = centre + 0.5 * (rmin + rmax) * e + 0.5 * (tmin + tmax) * t;
+      f.hx = 0.5 * (tmax - tmin);
+      f.hy = 0.5 * (rmax - rmin);
+      f.yaw = h;
+      out.push_back(f);
+    }
+    return true;
+  }
+};
+
+// Corners (xy) of the convex quadrilaterals that tile a turn's band exactly: inner start, outer start,
+// outer end, inner end, pieces of at most `max_angle` with chords for arcs.
+using Quad = std::array<Eigen::Vector2d, 4>;
+std::vector<Quad> arcQuads(const SegmentFrame& f, double ua, double ub, double lat_lo, double lat_hi,
+                           double max_angle) {
+  const double R = f.seg->radius;
+  const double rho_lo = std::max(0.0, f.sgn > 0 ? R - lat_hi : R + lat_lo);
+  const double rho_hi = f.sgn > 0 ? R - lat_lo : R + lat_hi;
+  const double phi_a = ua / R, phi_b = ub / R;
+  const int n = std::max(1, static_cast<int>(std::ceil((phi_b - phi_a) / max_angle)));
+  auto point = [&](double phi, double rho) {
+    const double h = f.h0 + f.sgn * phi;
+    return Eigen::Vector2d(f.centre + rho * f.sgn * Eigen::Vector2d(std::sin(h), -std::cos(h)));
+  };
+  std::vector<Quad> out;
+  for (int k = 0; k < n; ++k) {
+    const double fa = phi_a + (phi_b - phi_a) * k / n, fb = phi_a + (phi_b - phi_a) * (k + 1) / n;
+    out.push_back({point(fa, rho_lo), point(fa, rho_hi), point(fb, rho_hi), point(fb, rho_lo)});
+  }
+  return out;
+}
+
+// Smooth value noise on a lattice, values in [-1, 1].
+class ValueNoise {
+ public:
+  ValueNoise(std::uint64_t seed, double length, double width, double wavelength)
+      : lambda_(wavelength), half_width_(0.5 * width) {
+    nx_ = static_cast<int>(std::ceil(length / wavelength)) + 2;
+    ny_ = static_cast<int>(std::ceil(width / wavelength)) + 2;
+    std::mt19937_64 rng(seed);
+    values_.resize(static_cast<std::size_t>(nx_) * ny_);
+    for (double& v : values_) v = static_cast<double>(rng() >> 11) * 0x1.0p-53 * 2.0 - 1.0;
+  }
+  double operator()(double u, double lat) const {
+    const double gx = std::max(0.0, u / lambda_), gy = std::max(0.0, (lat + half_width_) / lambda_);
+    const int i = std::min(nx_ - 2, static_cast<int>(gx));
+    const int j = std::min(ny_ - 2, static_cast<int>(gy));
+    const double fx = fade(std::clamp(gx - i, 0.0, 1.0)), fy = fade(std::clamp(gy - j, 0.0, 1.0));
+    auto at = [&](int a, int b) { return values_[static_cast<std::size_t>(b) * nx_ + a]; };
+    const double v0 = at(i, j) + fx * (at(i + 1, j) - at(i, j));
+    const double v1 = at(i, j + 1) + fx * (at(i + 1, j + 1) - at(i, j + 1));
+    return v0 + fy * (v1 - v0);
+  }
+
+ private:
+  static double fade(double f) { return f * f * f * (f * (6.0 * f - 15.0) + 10.0); }
+  double lambda_, half_width_;
+  int nx_ = 0, ny_ = 0;
+  std::vector<double> values_;
+};
+
+struct HeightField {
+  std::string name;
+  int nrow = 0, ncol = 0;
+  std::vector<float> data;  // row-major, row r at local y = -hy + r * 2 hy / (nrow - 1), column c along x
+};
+
+struct Material {
+  double friction = 1.0;
+  bool soft = false;
+  std::string look = "route";
+};
+
+class MjcfBuilder {
+ public:
+  MjcfBuilder(const Scenario& sc, const Route& route, const Actors& actors, const std::string& robot_file)
+      : sc_(sc), route_(route), actors_(actors), robot_file_(robot_file) {
+    for (std::size_t i = 0; i < sc.route.segments.size(); ++i) {
+      frames_.emplace_back(route, sc.route.segments[i], static_cast<int>(i));
+    }
+    // Base plane: below the lowest point of any terrain surface.
+    double zmin = 0.0;
+    for (const SegmentFrame& f : frames_) {
+      const double len = f.seg->length;
+      double lo = std::min(f.z0, f.surface(len));
+      if (f.seg->type == SegmentType::Stairs) lo = std::min(lo, f.surface(0.0));
+      if (f.seg->type == SegmentType::Trail) lo -= f.seg->roughness;
+      zmin = std::min(zmin, lo);
+    }
+    zmin = std::min(zmin, route.at(route.length()).position.z());
+    plane_z_ = zmin - kPlaneBelowTerrain;
+    bottom_ = plane_z_ - kBelowBase;
+  }
+
+  std::string build() {
+    terrain();
+    surroundings();
+    std::ostringstream x;
+    x << "<mujoco model=\"coral_world_" << xmlEscape(sc_.name) << "\">\n"
+      << "  <include file=\"" << robot_file_ << "\"/>\n"
+      << "  <option timestep=\"0.001\" cone=\"elliptic\" impratio=\"10\" iterations=\"50\" "
+         "tolerance=\"1e-10\" solver=\"Newton\" integrator=\"Euler\"/>\n"
+      << "  <visual>\n"
+      << "    <global offwidth=\"1920\" offheight=\"1080\"/>\n"
+      << "    <quality shadowsize=\"4096\"/>\n"
+      << "    <headlight ambient=\"0.3 0.3 0.3\" diffuse=\"0.4 0.4 0.4\" specular=\"0.1 0.1 0.1\"/>\n"
+      << "  </visual>\n"
+      << "  <asset>\n"
+      << "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.55 0.7 0.9\" "
+         "rgb2=\"0.1 0.15 0.25\" width=\"512\" height=\"3072\"/>\n"
+      << "    <texture name=\"checker\" type=\"2d\" builtin=\"checker\" rgb1=\"0.34 0.38 0.32\" "
+         "rgb2=\"0.28 0.32 0.27\" width=\"512\" height=\"512\" mark=\"edge\" markrgb=\"0.45 0.5 0.42\"/>\n"
+      << "    <material name=\"ground\" texture=\"checker\" texrepeat=\"1 1\" texuniform=\"true\" "
+         "reflectance=\"0.05\"/>\n"
+      << "    <material name=\"route\" rgba=\"0.58 0.57 0.54 1\"/>\n"
+      << "    <material name=\"stairs\" rgba=\"0.66 0.63 0.58 1\"/>\n"
+      << "    <material name=\"ramp\" rgba=\"0.52 0.53 0.55 1\"/>\n"
+      << "    <material name=\"trail\" rgba=\"0.46 0.4 0.3 1\"/>\n"
+      << "    <material name=\"ice\" rgba=\"0.75 0.88 1 1\" reflectance=\"0.3\"/>\n"
+      << "    <material name=\"soft\" rgba=\"0.42 0.3 0.18 1\"/>\n"
+      << "    <material name=\"patch\" rgba=\"0.5 0.5 0.62 1\"/>\n"
+      << "    <material name=\"wall\" rgba=\"0.78 0.75 0.7 1\"/>\n"
+      << "    <material name=\"concrete\" rgba=\"0.62 0.62 0.64 1\"/>\n"
+      << "    <material name=\"bark\" rgba=\"0.4 0.28 0.18 1\"/>\n"
+      << "    <material name=\"leaves\" rgba=\"0.2 0.45 0.2 1\"/>\n"
+      << assets_.str() << "  </asset>\n"
+      << "  <worldbody>\n"
+      << "    <light name=\"sun\" directional=\"true\" castshadow=\"true\" pos=\"0 0 50\" "
+         "dir=\"-0.3 -0.2 -1\" diffuse=\"0.6 0.6 0.6\" specular=\"0.1 0.1 0.1\"/>\n"
+      << world_.str();
+    std::vector<std::string> quiet = {"world"};  // bodies that never collide with each other
+    for (const auto& [name, geoms] : bodies_) {
+      if (geoms.empty()) continue;
+      x << "    <body name=\"" << name << "\">\n" << kStaticInertial << geoms << "    </body>\n";
+      quiet.push_back(name);
+    }
+    x << "    <body name=\"static_drawn\">\n" << kStaticInertial << visual_.str() << "    </body>\n" << parked_.str() << actors_.mjcf()
+      << "  </worldbody>\n";
+    quiet.push_back("static_drawn");
+    quiet.insert(quiet.end(), parked_names_.begin(), parked_names_.end());
+    for (std::size_t i = 0; i < actors_.size(); ++i) quiet.push_back(actors_.name(i));
+    x << "  <contact>\n";
+    for (std::size_t i = 0; i < quiet.size(); ++i) {
+      for (std::size_t j = i + 1; j < quiet.size(); ++j) {
+        x << "    <exclude body1=\"" << quiet[i] << "\" body2=\"" << quiet[j] << "\"/>\n";
+      }
+    }
+    x << "  </contact>\n"
+      << "  <keyframe>\n    <key name=\"start\"/>\n  </keyframe>\n"
+      << "</mujoco>\n";
+    return x.str();
+  }
+
+  std::vector<HeightField>& heightFields() { return hfields_; }
+
+ private:
+  static std::string xmlEscape(const std::string& s) {
+    std::string out;
+    for (char c : s) {
+      if (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-') {
+        out += c;
+      } else {
+        out += '_';
+      }
+    }
+    return out;
+  }
+
+  // Terrain geom attributes. kSolid: collides and is drawn; kInvisible: collides, but is neither drawn
+  // nor hit by rays (alpha 0); kSurface: drawn and hit by rays, never collides (fills under colliding
+  // slabs, and the drawn tiles of turns over their invisible boxes).
+  enum class Role { kSolid, kInvisible, kSurface };
+  std::string terrainAttributes(const Material& m, Role role = Role::kSolid) const {
+    std::ostringstream o;
+    if (role == Role::kInvisible) {
+      o << "rgba=\"0 0 0 0\"";
+    } else {
+      o << "material=\"" << m.look << "\"";
+    }
+    const int collide = role == Role::kSurface ? 0 : 1;
+    o << " group=\"" << kTerrainGroup << "\" contype=\"" << collide << "\" conaffinity=\"" << collide
+      << "\" priority=\"1\" condim=\"3\" friction=\"" << num(m.friction) << " 0.005 0.0001\"";
+    if (m.soft) o << " solref=\"0.05 1\" solimp=\"0.5 0.95 0.02\"";
+    return o.str();
+  }
+  std::string surroundAttributes(const std::string& look) const {
+    return "material=\"" + look + "\" group=\"" + std::to_string(kSurroundingsGroup) +
+           "\" contype=\"1\" conaffinity=\"1\" condim=\"3\"";
+  }
+
+  // Where static geoms go, for MuJoCo 2.2's collision detection, whose cost here is mostly bookkeeping
+  // per candidate geom pair: its broad phase pairs the world body's geoms with every other body, and
+  // every pair of static bodies whose bounding boxes overlap, geom by geom. So: the world body holds only
+  // the plane; colliding static geoms live in one static body per route segment (terrain and the
+  // surroundings along it; height fields in a body of their own), which the broad phase prunes by its
+  // bounding box; geoms that only are drawn and hit by rays live in one body that cannot collide; and
+  // every pair of static bodies (and the world) is excluded from collision checks (<contact><exclude>).
+  // Bodies sit at the origin, so geom positions stay world positions.
+  static std::string segmentBody(int index) { return "static_seg" + std::to_string(index); }
+  void openBody(const std::string& name) {
+    auto it = std::find_if(bodies_.begin(), bodies_.end(), [&](const auto& b) { return b.first == name; });
+    if (it == bodies_.end()) {
+      bodies_.emplace_back(name, std::string());
+      it = std::prev(bodies_.end());
+    }
+    current_ = static_cast<std::size_t>(std::distance(bodies_.begin(), it));
+  }
+  // A geom element: to the current static body, or to the drawn-only body when it cannot collide.
+  void emit(const std::string& xml, const std::string& attrs) {
+    if (attrs.find("contype=\"0\"") != std::string::npos) {
+      visual_ << xml;
+    } else {
+      bodies_.at(current_).second += xml;
+    }
+  }
+
+  void box(const std::string& name, const Footprint& f, double z_lo, double z_hi, const std::string& attrs) {
+    if (z_hi - z_lo < 1e-6 || f.hx < 1e-6 || f.hy < 1e-6) return;
+    emit("      <geom name=\"" + name + "\" type=\"box\" pos=\"" +
+             v3(Eigen::Vector3d(f.centre.x(), f.centre.y(), 0.5 * (z_lo + z_hi))) + "\" size=\"" +
+             v3(Eigen::Vector3d(f.hx, f.hy, 0.5 * (z_hi - z_lo))) + "\" quat=\"" + quat(f.yaw) + "\" " + attrs +
+             "/>\n",
+         attrs);
+  }
+
+  // A terrain solid over a footprint up to `top`: colliding tiles (at most kTileLength long) of the top
+  // kSlabDepth, and a drawn, ray-visible but non-colliding fill below them down to the bottom. Narrow
+  // phase cost grows with every pair of overlapping bounding spheres, so colliding geoms are kept small.
+  template <typename NameFn>
+  void terrainColumn(NameFn& name, const Footprint& fp, double top, const Material& m) {
+    const double slab_bottom = std::max(bottom_, top - kSlabDepth);
+    const int n = std::max(1, static_cast<int>(std::ceil(2.0 * fp.hx / kTileLength)));
+    const Eigen::Vector2d axis(std::cos(fp.yaw), std::sin(fp.yaw));
+    const std::string solid = terrainAttributes(m, Role::kSolid);
+    for (int k = 0; k < n; ++k) {
+      Footprint tile = fp;
+      tile.hx = fp.hx / n;
+      tile.centre = fp.centre + (-fp.hx + (2 * k + 1) * tile.hx) * axis;
+      box(name(), tile, slab_bottom, top, solid);
+    }
+    if (slab_bottom > bottom_ + 1e-6) box(name(), fp, bottom_, slab_bottom, terrainAttributes(m, Role::kSurface));
+  }
+
+  // A vertical prism over a convex quadrilateral (corners in either winding), as a mesh whose collision
+  // shape is its convex hull, itself. Every face has its own vertices and normals so that it is drawn
+  // flat-shaded like a box (shared, averaged corner normals would shade and self-shadow the top badly).
+  void prism(const std::string& name, const Quad& quad, double z_lo, double z_hi, const std::string& attrs) {
+    if (z_hi - z_lo < 1e-6) return;
+    Quad q = quad;
+    const Eigen::Vector2d e1 = q[1] - q[0], e2 = q[2] - q[0];
+    if (e1.x() * e2.y() - e1.y() * e2.x() < 0.0) std::reverse(q.begin(), q.end());  // counter-clockwise
+    std::vector<Eigen::Vector3d> vertices, normals;
+    std::vector<int> faces;
+    auto face = [&](const std::array<Eigen::Vector3d, 4>& c, const Eigen::Vector3d& n) {
+      const int base = static_cast<int>(vertices.size());
+      for (const Eigen::Vector3d& v : c) {
+        vertices.push_back(v);
+        normals.push_back(n);
+      }
+      for (int k : {0, 1, 2, 0, 2, 3}) faces.push_back(base + k);
+    };
+    auto at = [&](int i, double z) { return Eigen::Vector3d(q[i].x(), q[i].y(), z); };
+    face({at(0, z_hi), at(1, z_hi), at(2, z_hi), at(3, z_hi)}, Eigen::Vector3d::UnitZ());
+    face({at(3, z_lo), at(2, z_lo), at(1, z_lo), at(0, z_lo)}, -Eigen::Vector3d::UnitZ());
+    for (int i = 0; i < 4; ++i) {
+      const int j = (i + 1) % 4;
+      const Eigen::Vector2d edge = (q[j] - q[i]).normalized();
+      face({at(i, z_lo), at(j, z_lo), at(j, z_hi), at(i, z_hi)}, Eigen::Vector3d(edge.y(), -edge.x(), 0.0));
+    }
+    assets_ << "    <mesh name=\"mesh_" << name << "\" vertex=\"";
+    for (const Eigen::Vector3d& v : vertices) assets_ << v3(v) << "  ";
+    assets_ << "\" normal=\"";
+    for (const Eigen::Vector3d& n : normals) assets_ << v3(n) << "  ";
+    assets_ << "\" face=\"";
+    for (std::size_t k = 0; k < faces.size(); ++k) assets_ << faces[k] << (k % 3 == 2 ? "  " : " ");
+    assets_ << "\"/>\n";
+    emit("      <geom name=\"" + name + "\" type=\"mesh\" mesh=\"mesh_" + name + "\" " + attrs + "/>\n", attrs);
+  }
+
+  Material materialAt(double s, const Segment& seg) const {
+    Material m;
+    m.friction = sc_.ground.friction;
+    m.look = seg.type == SegmentType::Stairs ? "stairs"
+             : seg.type == SegmentType::Ramp ? "ramp"
+             : seg.type == SegmentType::Trail ? "trail"
+                                              : "route";
+    if (const GroundPatch* p = sc_.ground.patchAt(s)) {
+      m.friction = p->friction;
+      m.soft = p->soft;
+      m.look = p->soft ? "soft" : p->friction < 0.5 * sc_.ground.friction ? "ice" : "patch";
+    }
+    return m;
+  }
+
+  // [ua, ub] pieces of a segment split at ground patch boundaries.
+  std::vector<std::pair<double, double>> patchSplit(const Segment& seg, double ua, double ub) const {
+    std::vector<double> cuts = {ua, ub};
+    for (const GroundPatch& p : sc_.ground.patches) {
+      for (double s : {p.from, p.to}) {
+        const double u = s - seg.s0;
+        if (u > ua + 1e-9 && u < ub - 1e-9) cuts.push_back(u);
+      }
+    }
+    std::sort(cuts.begin(), cuts.end());
+    std::vector<std::pair<double, double>> out;
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) out.emplace_back(cuts[i], cuts[i + 1]);
+    return out;
+  }
+
+  void terrain() {
+    const double hw = 0.5 * sc_.route.width;
+    // Base plane: covers the route's bounding box with a margin.
+    Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector2d hi = -lo;
+    for (double s = 0.0;; s += 0.5) {
+      const Eigen::Vector2d p = route_.at(std::min(s, route_.length())).position.head<2>();
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+      if (s >= route_.length()) break;
+    }
+    const Eigen::Vector2d c = 0.5 * (lo + hi);
+    const Eigen::Vector2d half = 0.5 * (hi - lo) + Eigen::Vector2d::Constant(40.0);
+    Material ground;
+    ground.friction = sc_.ground.friction;
+    ground.look = "ground";
+    world_ << "    <geom name=\"ground\" type=\"plane\" pos=\"" << v3(Eigen::Vector3d(c.x(), c.y(), plane_z_))
+           << "\" size=\"" << num(half.x()) << ' ' << num(half.y()) << " 0.5\" " << terrainAttributes(ground)
+           << "/>\n";
+
+    // Pads before the start and after the end (not needed where a loop closes on its start: there the
+    // route's own last and first pieces are under the feet).
+    const RoutePoint first = route_.at(0.0), final = route_.at(route_.length());
+    const bool closed = (final.position - first.position).norm() < 1e-3 &&
+                        std::abs(std::remainder(final.heading - first.heading, 2.0 * kPi)) < 1e-3;
+    if (!closed) {
+      Material m;
+      m.friction = sc_.ground.friction;
+      const RoutePoint a = route_.at(0.0);
+      const Eigen::Vector2d ta(std::cos(a.heading), std::sin(a.heading));
+      Footprint f{a.position.head<2>() - 0.5 * kPadLength * ta, 0.5 * kPadLength, hw, a.heading};
+      openBody(segmentBody(0));
+      auto pad_name = [n = 0]() mutable { return "pad_start_" + std::to_string(n++); };
+      terrainColumn(pad_name, f, 0.0, m);  // the route starts at height 0
+      const RoutePoint b = route_.at(route_.length());
+      const Eigen::Vector2d tb(std::cos(b.heading), std::sin(b.heading));
+      Footprint g{b.position.head<2>() + 0.5 * kPadLength * tb, 0.5 * kPadLength, hw, b.heading};
+      openBody(segmentBody(static_cast<int>(frames_.size()) - 1));
+      auto pad_end_name = [n = 0]() mutable { return "pad_end_" + std::to_string(n++); };
+      terrainColumn(pad_end_name, g, b.position.z(), m);
+    }
+
+    for (const SegmentFrame& f : frames_) {
+      const Segment& seg = *f.seg;
+      const std::string base = "seg" + std::to_string(f.index) + "_";
+      int count = 0;
+      auto name = [&]() { return base + std::to_string(count++); };
+      openBody(segmentBody(f.index));
+      for (const auto& [ua, ub] : patchSplit(seg, 0.0, seg.length)) {
+        const Material m = materialAt(seg.s0 + 0.5 * (ua + ub), seg);
+        const std::string attrs = terrainAttributes(m);
+        switch (seg.type) {
+          case SegmentType::Straight: {
+            std::vector<Footprint> fps;
+            f.footprints(ua, ub, -hw, hw, fps);
+            for (const Footprint& fp : fps) terrainColumn(name, fp, f.z0, m);
+            break;
+          }
+          case SegmentType::Turn: {
+            // Feet collide with boxes (exact analytic contacts), which must overlap to cover an arc; their
+            // overlapping top faces would flicker when drawn, so they are invisible, and exact tiles of
+            // the arc (meshes, no collision) are what is drawn and what rays hit, at the same height.
+            std::vector<Footprint> fps;
+            f.footprints(ua, ub, -hw, hw, fps);
+            const std::string hidden = terrainAttributes(m, Role::kInvisible);
+            for (const Footprint& fp : fps) box(name(), fp, std::max(bottom_, f.z0 - kSlabDepth), f.z0, hidden);
+            const std::string surface = terrainAttributes(m, Role::kSurface);
+            for (const Quad& q : arcQuads(f, ua, ub, -hw, hw, kTurnTile)) prism(name(), q, bottom_, f.z0, surface);
+            break;
+          }
+          case SegmentType::Stairs: {
+            for (int k = 0; k < seg.steps; ++k) {
+              const double a = std::max(ua, k * seg.run), b = std::min(ub, (k + 1) * seg.run);
+              if (b - a < 1e-9) continue;
+              std::vector<Footprint> fps;
+              f.footprints(a, b, -hw, hw, fps);
+              for (const Footprint& fp : fps) terrainColumn(name, fp, f.surface(0.5 * (a + b)), m);
+            }
+            break;
+          }
+          case SegmentType::Ramp: {
+            const int n = std::max(1, static_cast<int>(std::ceil((ub - ua) / kTileLength)));
+            for (int k = 0; k < n; ++k) rampPiece(f, ua + (ub - ua) * k / n, ua + (ub - ua) * (k + 1) / n, m, name);
+            break;
+          }
+          case SegmentType::Trail: trailPiece(f, ua, ub, attrs, name()); break;
+        }
+      }
+    }
+  }
+
+  // A ramp piece: a tilted colliding slab whose top face is the ramp surface from (ua, z(ua)) to
+  // (ub, z(ub)), over a drawn, non-colliding tilted box and a filler from the bottom up to the piece's
+  // low end (the tilted boxes' ends poke out below the surface into the neighbouring pieces, unseen).
+  template <typename NameFn>
+  void rampPiece(const SegmentFrame& f, double ua, double ub, const Material& m, NameFn& name) {
+    const double hw = 0.5 * sc_.route.width;
+    const double g = f.seg->grade;
+    const double za = f.surface(ua), zb = f.surface(ub);
+    std::vector<Footprint> fps;
+    f.footprints(ua, ub, -hw, hw, fps);
+    const std::string surface = terrainAttributes(m, Role::kSurface);
+    box(name(), fps.front(), bottom_, std::min(za, zb), surface);
+    // Tilted boxes between depths d0 and d1 below the ramp surface (measured perpendicular to it).
+    const double um = 0.5 * (ua + ub), zm = 0.5 * (za + zb);
+    auto tilted = [&](double d0, double d1, const std::string& attrs) {
+      const double dc = 0.5 * (d0 + d1);
+      const Eigen::Vector2d xy = f.p0 + (um + dc * std::sin(g)) * f.t0;
+      emit("      <geom name=\"" + name() + "\" type=\"box\" pos=\"" +
+               v3(Eigen::Vector3d(xy.x(), xy.y(), zm - dc * std::cos(g))) + "\" size=\"" +
+               v3(Eigen::Vector3d(0.5 * (ub - ua) / std::cos(g), hw, 0.5 * (d1 - d0))) + "\" quat=\"" +
+               quat(f.h0, -g) + "\" " + attrs + "/>\n",
+           attrs);
+    };
+    tilted(0.0, kSlabDepth, terrainAttributes(m, Role::kSolid));
+    // Down far enough (vertically, more than the piece's rise) to meet the filler.
+    const double depth = kSlabDepth + std::abs(zb - za) * std::cos(g) + 0.02;
+    tilted(kSlabDepth, depth, surface);
+  }
+
+  void trailPiece(const SegmentFrame& f, double ua, double ub, const std::string& attrs, const std::string& name) {
+    const Segment& seg = *f.seg;
+    const double w = sc_.route.width;
+    if (!noise_ || noise_segment_ != f.index) {
+      const std::uint64_t seed = sc_.seed ^ (0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(f.index + 1));
+      noise_ = std::make_unique<ValueNoise>(seed, seg.length, w, seg.wavelength);
+      noise_segment_ = f.index;
+    }
+    const double dx = std::min(kHfieldStep, 0.125 * seg.wavelength);
+    const double len = ub - ua;
+    HeightField hf;
+    hf.name = "hf_" + name;
+    hf.ncol = std::max(2, static_cast<int>(std::ceil(len / dx)) + 1);
+    hf.nrow = std::max(2, static_cast<int>(std::ceil(w / dx)) + 1);
+    const double taper = std::min(1.0, 0.25 * seg.length);
+    std::vector<double> h(static_cast<std::size_t>(hf.nrow) * hf.ncol);
+    double hmin = std::numeric_limits<double>::infinity(), hmax = -hmin;
+    for (int r = 0; r < hf.nrow; ++r) {
+      const double lat = -0.5 * w + w * r / (hf.nrow - 1);
+      for (int c = 0; c < hf.ncol; ++c) {
+        const double u = ua + len * c / (hf.ncol - 1);
+        const double edge = std::clamp(std::min(u, seg.length - u) / taper, 0.0, 1.0);
+        const double fade = edge * edge * (3.0 - 2.0 * edge);
+        const double z = f.surface(u) + seg.roughness * fade * (*noise_)(u, lat);
+        h[static_cast<std::size_t>(r) * hf.ncol + c] = z;
+        hmin = std::min(hmin, z);
+        hmax = std::max(hmax, z);
+      }
+    }
+    const double range = std::max(hmax - hmin, 1e-3);
+    hf.data.resize(h.size());
+    for (std::size_t i = 0; i < h.size(); ++i) hf.data[i] = static_cast<float>((h[i] - hmin) / range);
+    const double depth = std::max(0.01, hmin - bottom_);
+    assets_ << "    <hfield name=\"" << hf.name << "\" nrow=\"" << hf.nrow << "\" ncol=\"" << hf.ncol
+            << "\" size=\"" << num(0.5 * len) << ' ' << num(0.5 * w) << ' ' << num(range) << ' ' << num(depth)
+            << "\"/>\n";
+    const Eigen::Vector2d xy = f.p0 + 0.5 * (ua + ub) * f.t0;
+    const std::size_t previous = current_;
+    openBody(segmentBody(f.index) + "_hfield");  // a body with a height field collides with every body
+    emit("      <geom name=\"" + name + "\" type=\"hfield\" hfield=\"" + hf.name + "\" pos=\"" +
+             v3(Eigen::Vector3d(xy.x(), xy.y(), hmin)) + "\" quat=\"" + quat(f.h0) + "\" " + attrs + "/>\n",
+         attrs);
+    current_ = previous;
+    hfields_.push_back(std::move(hf));
+  }
+
+  // Boxes following the route over [from, to] in the lateral band [lat_lo, lat_hi]; `zrange` maps the
+  // highest route surface under a piece to the piece's (bottom, top).
+  template <typename ZRange>
+  void ribbon(const std::string& prefix, double from, double to, double lat_lo, double lat_hi,
+              const std::string& attrs, const SourceMark& mark, bool clamp_inner, ZRange zrange) {
+    int count = 0;
+    for (const SegmentFrame& f : frames_) {
+      const Segment& seg = *f.seg;
+      const double ua = std::max(0.0, from - seg.s0), ub = std::min(seg.length, to - seg.s0);
+      if (ub - ua < 1e-9) continue;
+      std::vector<std::pair<double, double>> parts;
+      if (seg.type == SegmentType::Stairs) {
+        for (int k = 0; k < seg.steps; ++k) {
+          const double a = std::max(ua, k * seg.run), b = std::min(ub, (k + 1) * seg.run);
+          if (b - a > 1e-9) parts.emplace_back(a, b);
+        }
+      } else if (seg.type == SegmentType::Ramp || seg.type == SegmentType::Trail) {
+        const int n = std::max(1, static_cast<int>(std::ceil((ub - ua) / kSlopePiece)));
+        for (int k = 0; k < n; ++k) parts.emplace_back(ua + (ub - ua) * k / n, ua + (ub - ua) * (k + 1) / n);
+      } else {
+        parts.emplace_back(ua, ub);
+      }
+      openBody(segmentBody(f.index));
+      for (const auto& [a, b] : parts) {
+        if (seg.type == SegmentType::Turn) {  // exact tiles of the arc (convex meshes): no overlaps
+          const double R = seg.radius;
+          const double rho_lo = f.sgn > 0 ? R - lat_hi : R + lat_lo;
+          if (rho_lo < -1e-9 && !clamp_inner) {
+            fail(sc_, mark, "offset",
+                 "reaches past the centre of the turn (segment " + std::to_string(f.index + 1) + ", radius " +
+                     num(seg.radius) + " m) at s = " + num(seg.s0 + a) + " m");
+          }
+          const auto [z_lo, z_hi] = zrange(f.z0);
+          for (const Quad& q : arcQuads(f, a, b, lat_lo, lat_hi, kTurnTile)) {
+            prism(prefix + "_" + std::to_string(count++), q, z_lo, z_hi, attrs);
+          }
+          continue;
+        }
+        std::vector<Footprint> fps;
+        if (!f.footprints(a, b, lat_lo, lat_hi, fps, clamp_inner)) {
+          fail(sc_, mark, "offset",
+               "reaches past the centre of the turn (segment " + std::to_string(f.index + 1) + ", radius " +
+                   num(seg.radius) + " m) at s = " + num(seg.s0 + a) + " m");
+        }
+        const double zs = seg.type == SegmentType::Stairs ? f.surface(0.5 * (a + b))
+                                                          : std::max(f.surface(a), f.surface(b));
+        const auto [z_lo, z_hi] = zrange(zs);
+        for (const Footprint& fp : fps) box(prefix + "_" + std::to_string(count++), fp, z_lo, z_hi, attrs);
+      }
+    }
+  }
+
+  void surroundings() {
+    const Surroundings& s = sc_.surroundings;
+    for (std::size_t i = 0; i < s.walls.size(); ++i) {
+      const WallSpec& w = s.walls[i];
+      const double height = w.height;
+      ribbon("wall" + std::to_string(i), w.from, w.to, w.offset - 0.5 * w.thickness, w.offset + 0.5 * w.thickness,
+             surroundAttributes("wall"), w.mark, false,
+             [&](double zs) { return std::pair<double, double>(bottom_, zs + height); });
+    }
+    for (std::size_t i = 0; i < s.ceilings.size(); ++i) {
+      const CeilingSpec& c = s.ceilings[i];
+      ribbon("ceiling" + std::to_string(i), c.from, c.to, -0.5 * c.width, 0.5 * c.width,
+             surroundAttributes("concrete"), c.mark, true, [&](double zs) {
+               return std::pair<double, double>(zs + c.height, zs + c.height + c.thickness);
+             });
+    }
+    for (std::size_t i = 0; i < s.partitions.size(); ++i) {
+      const PartitionSpec& p = s.partitions[i];
+      const RoutePoint rp = route_.at(p.s);
+      const Eigen::Vector3d c = route_.toWorld(p.s, p.offset);
+      Footprint f{c.head<2>(), 0.5 * p.length, 0.5 * p.thickness, rp.heading + p.yaw};
+      openBody(segmentBody(rp.segment));
+      box("partition" + std::to_string(i), f, bottom_, c.z() + p.height, surroundAttributes("wall"));
+    }
+    for (std::size_t i = 0; i < s.pillars.size(); ++i) {
+      const PillarSpec& p = s.pillars[i];
+      const Eigen::Vector3d c = route_.toWorld(p.s, p.offset);
+      openBody(segmentBody(route_.at(p.s).segment));
+      cylinder("pillar" + std::to_string(i), c, p.radius, c.z() + p.height, surroundAttributes("concrete"));
+    }
+    for (std::size_t i = 0; i < s.trees.size(); ++i) {
+      const TreeSpec& t = s.trees[i];
+      const Eigen::Vector3d c = route_.toWorld(t.s, t.offset);
+      openBody(segmentBody(route_.at(t.s).segment));
+      cylinder("tree" + std::to_string(i), c, t.radius, c.z() + t.height, surroundAttributes("bark"));
+      if (t.crown > 0.0) {
+        const std::string attrs = surroundAttributes("leaves");
+        emit("      <geom name=\"tree" + std::to_string(i) + "_crown\" type=\"sphere\" size=\"" + num(t.crown) +
+                 "\" pos=\"" + v3(Eigen::Vector3d(c.x(), c.y(), c.z() + t.height)) + "\" " + attrs + "/>\n",
+             attrs);
+      }
+    }
+    for (std::size_t i = 0; i < s.parked_cars.size(); ++i) {
+      const ParkedCarSpec& p = s.parked_cars[i];
+      const RoutePoint rp = route_.at(p.s);
+      Eigen::Vector3d c = route_.toWorld(p.s, p.offset);
+      if (std::abs(p.offset) > 0.5 * sc_.route.width) c.z() = plane_z_;  // off the route: on the ground
+      const std::string name = "parked" + std::to_string(i);
+      parked_ << "    <body name=\"" << name << "\" pos=\"" << v3(c) << "\" quat=\"" << quat(rp.heading + p.yaw)
+              << "\">\n"
+              << actorGeomsXml(p.type, name, kSurroundingsGroup, 1, 1) << "    </body>\n";
+      parked_names_.push_back(name);
+    }
+  }
+
+  void cylinder(const std::string& name, const Eigen::Vector3d& c, double radius, double z_top,
+                const std::string& attrs) {
+    emit("      <geom name=\"" + name + "\" type=\"cylinder\" size=\"" + num(radius) + " " +
+             num(0.5 * (z_top - bottom_)) + "\" pos=\"" +
+             v3(Eigen::Vector3d(c.x(), c.y(), 0.5 * (z_top + bottom_))) + "\" " + attrs + "/>\n",
+         attrs);
+  }
+
+  const Scenario& sc_;
+  const Route& route_;
+  const Actors& actors_;
+  std::string robot_file_;
+  std::vector<SegmentFrame> frames_;
+  double plane_z_ = 0.0;
+  double bottom_ = 0.0;
+  std::ostringstream assets_;
+  std::ostringstream world_;                                  // the plane
+  std::vector<std::pair<std::string, std::string>> bodies_;   // static bodies: name, geoms
+  std::size_t current_ = 0;
+  std::ostringstream visual_;                                 // drawn-only geoms
+  std::ostringstream parked_;                                 // parked cars (bodies of their own)
+  std::vector<std::string> parked_names_;
+  std::vector<HeightField> hfields_;
+  std::unique_ptr<ValueNoise> noise_;
+  int noise_segment_ = -1;
+};
+
+struct VfsDeleter {
+  void operator()(mjVFS* vfs) const {
+    mj_deleteVFS(vfs);
+    delete vfs;
+  }
+};
+
+}  // namespace
+
+World::World(const Scenario& scenario, const std::string& robot_mjcf_path)
+    : scenario_(scenario), route_(scenario_) {
+  actors_ = Actors(scenario_, route_);
+
+  const std::size_t slash = robot_mjcf_path.find_last_of('/');
+  const std::string robot_file = slash == std::string::npos ? robot_mjcf_path : robot_mjcf_path.substr(slash + 1);
+
+  MjcfBuilder builder(scenario_, route_, actors_, robot_file);
+  mjcf_ = builder.build();
+
+  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
+  mj_defaultVFS(vfs.get());
+  // MuJoCo 2.2.2's mj_addFileVFS reads `filename` rather than directory + filename (a bug fixed in
+  // later versions), so pass the whole path as the file name: the VFS stores it without the path.
+  if (mj_addFileVFS(vfs.get(), nullptr, robot_mjcf_path.c_str()) != 0) {
+    throw ScenarioError(scenario_.file + ": cannot read the robot model '" + robot_mjcf_path + "'");
+  }
+  const char* kWorldFile = "coral_world.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), kWorldFile, static_cast<int>(mjcf_.size())) != 0) {
+    throw ScenarioError(scenario_.file + ": cannot create the world file in the MuJoCo VFS");
+  }
+  const int idx = mj_findFileVFS(vfs.get(), kWorldFile);
+  std::memcpy(vfs->filedata[idx], mjcf_.data(), mjcf_.size());
+  char error[1024] = "";
+  model_ = mj_loadXML(kWorldFile, vfs.get(), error, sizeof(error));
+  if (!model_) {
+    std::string msg(error);
+    std::replace(msg.begin(), msg.end(), '\n', ' ');
+    throw ScenarioError(scenario_.file + ": cannot build the MuJoCo world: " + msg);
+  }
+
+  try {
+    for (const HeightField& hf : builder.heightFields()) {
+      const int id = mj_name2id(model_, mjOBJ_HFIELD, hf.name.c_str());
+      if (id < 0 || model_->hfield_nrow[id] != hf.nrow || model_->hfield_ncol[id] != hf.ncol) {
+        throw ScenarioError(scenario_.file + ": height field '" + hf.name + "' did not compile as expected");
+      }
+      std::copy(hf.data.begin(), hf.data.end(), model_->hfield_data + model_->hfield_adr[id]);
+    }
+    actors_.bind(model_);
+    data_ = mj_makeData(model_);
+
+    // Robot standing at the route start, facing along the route, feet just touching the surface.
+    const int root = mj_name2id(model_, mjOBJ_JOINT, "root");
+    if (root < 0 || model_->jnt_type[root] != mjJNT_FREE) {
+      throw ScenarioError(robot_mjcf_path + ": the robot has no free joint named 'root'");
+    }
+    const RoutePoint start = route_.at(0.0);
+    double* q = data_->qpos + model_->jnt_qposadr[root];
+    q[0] = start.position.x();
+    q[1] = start.position.y();
+    q[2] = start.position.z() + 0.6;
+    q[3] = std::cos(0.5 * start.heading);
+    q[4] = 0.0;
+    q[5] = 0.0;
+    q[6] = std::sin(0.5 * start.heading);
+    for (const char* leg : kLegs) {
+      const std::pair<const char*, double> joints[] = {
+          {"_hip_x", kStandHipX}, {"_hip_y", kStandHipY}, {"_knee", kStandKnee}};
+      for (const auto& [suffix, value] : joints) {
+        const std::string name = std::string(leg) + suffix;
+        const int j = mj_name2id(model_, mjOBJ_JOINT, name.c_str());
+        if (j < 0) throw ScenarioError(robot_mjcf_path + ": the robot has no joint '" + name + "'");
+        data_->qpos[model_->jnt_qposadr[j]] = value;
+      }
+    }
+    // Height so that the foot over the highest ground touches it (all four on a flat start): the ground
+    // under each foot is found by a ray down onto the terrain.
+    mj_kinematics(model_, data_);
+    const mjtByte terrain_only[mjNGROUP] = {1, 0, 0, 0, 0, 0};
+    double trunk_z = -std::numeric_limits<double>::infinity();
+    for (const char* leg : kLegs) {
+      const std::string name = std::string(leg) + "_foot";
+      const int g = mj_name2id(model_, mjOBJ_GEOM, name.c_str());
+      if (g < 0) throw ScenarioError(robot_mjcf_path + ": the robot has no foot geom '" + name + "'");
+      const double* c = data_->geom_xpos + 3 * g;
+      const mjtNum from[3] = {c[0], c[1], c[2] + 2.0};
+      const mjtNum down[3] = {0.0, 0.0, -1.0};
+      int hit = -1;
+      const double dist = mj_ray(model_, data_, from, down, terrain_only, 1, -1, &hit);
+      const double ground = dist >= 0.0 ? from[2] - dist : start.position.z();
+      const double below_trunk = q[2] - (c[2] - model_->geom_size[3 * g]);  // trunk to foot bottom
+      trunk_z = std::max(trunk_z, ground - kFootPenetration + below_trunk);
+    }
+    q[2] = trunk_z;
+
+    // The start pose is also keyframe 0 ("start"): mj_resetDataKeyframe(m, d, 0) returns here. (qpos0
+    // stays the model's: it is the hinges' reference angle, so changing it would change kinematics.)
+    actors_.update(0.0, data_);
+    if (model_->nkey > 0) {
+      std::copy(data_->qpos, data_->qpos + model_->nq, model_->key_qpos);
+      std::copy(data_->mocap_pos, data_->mocap_pos + 3 * model_->nmocap, model_->key_mpos);
+      std::copy(data_->mocap_quat, data_->mocap_quat + 4 * model_->nmocap, model_->key_mquat);
+    }
+    mj_forward(model_, data_);
+  } catch (...) {
+    if (data_) mj_deleteData(data_);
+    mj_deleteModel(model_);
+    data_ = nullptr;
+    model_ = nullptr;
+    throw;
+  }
+}
+
+World::~World() {
+  if (data_) mj_deleteData(data_);
+  if (model_) mj_deleteModel(model_);
+}
+
+}  // namespace coral::sim

@@ -1,0 +1,18 @@
+include(GoogleTest)
+
+# One executable per test file; each gets its own CTest entries through gtest_discover_tests.
+function(coral_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE CORAL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+coral_test(test_robot_model mujoco::mujoco Eigen3::Eigen ${urdfdom_LIBRARIES})
+target_include_directories(test_robot_model PRIVATE ${urdfdom_INCLUDE_DIRS})
+
+# Scenario parsing, route and world building (sim/scenario, sim/route, sim/actors, sim/world).
+coral_test(test_scenario coral_sim)
+coral_test(test_route coral_sim)
+coral_test(test_world coral_sim)
+coral_test(test_walking coral_sim)

@@ -1,0 +1,11 @@
+# Bad scenario for tests/test_scenario.cpp: unknown actor type
+name: bad
+seed: 1
+duration: 10
+speed: 0.85
+route:
+  width: 2.0
+  segments:
+    - straight: {length: 5}
+actors:
+  - {type: truck, path: [{s: 1, offset: -5}, {s: 1, offset: 5}], speed: 5}

@@ -1,0 +1,8 @@
+# Bad scenario for tests/test_scenario.cpp: an empty segment list
+name: bad
+seed: 1
+duration: 10
+speed: 0.85
+route:
+  width: 2.0
+  segments: []

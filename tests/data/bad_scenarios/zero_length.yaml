@@ -1,0 +1,10 @@
+# Bad scenario for tests/test_scenario.cpp: zero straight length
+name: bad
+seed: 1
+duration: 10
+speed: 0.85
+route:
+  width: 2.0
+  segments:
+    - straight: {length: 5}
+    - straight: {length: 0}

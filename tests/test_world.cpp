@@ -1,0 +1,293 @@
+// World: scenarios compile into MuJoCo models whose terrain matches the route, the robot starts
+// standing on its feet, and actors move as scripted.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include "sim/world.hpp"
+
+namespace coral::sim {
+namespace {
+
+const std::string kRobot = std::string(CORAL_SOURCE_DIR) + "/models/spot_like.xml";
+std::string scenarioPath(const std::string& name) {
+  return std::string(CORAL_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+}
+
+// Height of the first terrain (group 0) surface below (x, y), or NaN.
+double terrainHeight(const World& w, double x, double y, double from_z = 50.0) {
+  const mjtByte groups[mjNGROUP] = {1, 0, 0, 0, 0, 0};
+  const mjtNum pnt[3] = {x, y, from_z};
+  const mjtNum down[3] = {0.0, 0.0, -1.0};
+  int geom = -1;
+  const double d = mj_ray(w.model(), w.data(), pnt, down, groups, 1, -1, &geom);
+  return d < 0.0 ? std::nan("") : from_z - d;
+}
+
+int terrainGeomBelow(const World& w, double x, double y) {
+  const mjtByte groups[mjNGROUP] = {1, 0, 0, 0, 0, 0};
+  const mjtNum pnt[3] = {x, y, 50.0};
+  const mjtNum down[3] = {0.0, 0.0, -1.0};
+  int geom = -1;
+  mj_ray(w.model(), w.data(), pnt, down, groups, 1, -1, &geom);
+  return geom;
+}
+
+class ShortScenario : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ShortScenario, CompilesAndTheRobotStandsOnItsFeet) {
+  const Scenario sc = loadScenario(scenarioPath(GetParam()));
+  const World w(sc, kRobot);
+  const mjModel* m = w.model();
+  const mjData* d = w.data();
+  ASSERT_NE(m, nullptr);
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(m->opt.timestep, 0.001);
+  EXPECT_EQ(m->nmocap, static_cast<int>(sc.actors.size()));
+
+  const int trunk = mj_name2id(m, mjOBJ_BODY, "trunk");
+  ASSERT_GE(trunk, 0);
+  const double ground = w.route().at(0.0).position.z();
+  EXPECT_GT(d->xpos[3 * trunk + 2] - ground, 0.45);
+  EXPECT_NEAR(d->xpos[3 * trunk + 0], 0.0, 1e-9);
+  EXPECT_NEAR(d->xpos[3 * trunk + 1], 0.0, 1e-9);
+
+  // Nothing but feet touches anything, and every foot touches the terrain.
+  int feet_in_contact = 0;
+  for (const char* leg : {"FL", "FR", "HL", "HR"}) {
+    const int foot = mj_name2id(m, mjOBJ_GEOM, (std::string(leg) + "_foot").c_str());
+    ASSERT_GE(foot, 0);
+    bool touching = false;
+    for (int i = 0; i < d->ncon; ++i) {
+      touching |= d->contact[i].geom1 == foot || d->contact[i].geom2 == foot;
+    }
+    feet_in_contact += touching;
+  }
+  EXPECT_EQ(feet_in_contact, 4);
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    const char* n1 = mj_id2name(m, mjOBJ_GEOM, c.geom1);
+    const char* n2 = mj_id2name(m, mjOBJ_GEOM, c.geom2);
+    const std::string robot = m->geom_group[c.geom1] == kRobotGroup ? (n1 ? n1 : "") : (n2 ? n2 : "");
+    const int other = m->geom_group[c.geom1] == kRobotGroup ? c.geom2 : c.geom1;
+    EXPECT_TRUE(robot.size() > 5 && robot.substr(robot.size() - 5) == "_foot") << robot;
+    EXPECT_EQ(m->geom_group[other], kTerrainGroup) << (n1 ? n1 : "?") << " - " << (n2 ? n2 : "?");
+    EXPECT_GT(c.dist, -0.002);
+  }
+  // The keyframe holds the start pose.
+  ASSERT_GE(m->nkey, 1);
+  for (int i = 0; i < m->nq; ++i) EXPECT_EQ(m->key_qpos[i], d->qpos[i]);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, ShortScenario,
+                         ::testing::Values("flat_loop", "slope", "stairs", "trail", "narrow", "actors",
+                                           "mixed_loop"));
+
+TEST(World, RayDownOverEveryStairTreadHitsTheTreadHeight) {
+  const World w(loadScenario(scenarioPath("stairs")), kRobot);
+  const Route& r = w.route();
+  const auto& segments = w.scenario().route.segments;
+  int treads = 0;
+  for (const Segment& seg : segments) {
+    if (seg.type != SegmentType::Stairs) continue;
+    for (int k = 0; k < seg.steps; ++k) {
+      for (double offset : {-0.6, 0.0, 0.6}) {
+        const double s = seg.s0 + (k + 0.5) * seg.run;
+        const Eigen::Vector3d p = r.toWorld(s, offset);
+        const double expected = r.at(s).position.z();
+        EXPECT_NEAR(terrainHeight(w, p.x(), p.y()), expected, 1e-9) << "s " << s;
+        EXPECT_NEAR(expected, (seg.up ? 1.6 - 0.16 * (9 - k) : 1.6 - 0.16 * (k + 1)), 1e-9);
+      }
+      ++treads;
+    }
+  }
+  EXPECT_EQ(treads, 20);
+}
+
+TEST(World, TerrainFollowsTheRouteEverywhere) {
+  // Rays down across the whole mixed loop (stairs, ramps, trails, turns at several heights) land on
+  // the route's surface, and just outside the route's width they fall to the lower ground.
+  const World w(loadScenario(scenarioPath("mixed_loop")), kRobot);
+  const Route& r = w.route();
+  const double hw = 0.5 * w.scenario().route.width;
+  int checked = 0;
+  for (double s = 0.05; s < r.length(); s += 0.25) {
+    const RoutePoint rp = r.at(s);
+    const Segment& seg = w.scenario().route.segments[rp.segment];
+    if (seg.type == SegmentType::Stairs) {
+      const double u = std::fmod(s - seg.s0, seg.run);
+      if (u < 0.01 || u > seg.run - 0.01) continue;  // too close to a riser
+    }
+    const double tol = seg.type == SegmentType::Trail ? seg.roughness + 1e-6 : 1e-6;
+    for (double offset : {-0.95 * hw, 0.0, 0.95 * hw}) {
+      const Eigen::Vector3d p = r.toWorld(s, offset);
+      EXPECT_NEAR(terrainHeight(w, p.x(), p.y()), rp.position.z(), tol) << "s " << s << " offset " << offset;
+    }
+    // Outside the route the ground is the base plane, at or below the lowest terrain.
+    if (rp.position.z() > 1.0) {
+      for (double offset : {-(hw + 0.1), hw + 0.1}) {
+        const Eigen::Vector3d p = r.toWorld(s, offset);
+        EXPECT_LT(terrainHeight(w, p.x(), p.y()), 0.0) << "s " << s << " offset " << offset;
+      }
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 900);
+}
+
+TEST(World, TrailIsRoughAndDeterministic) {
+  const Scenario sc = loadScenario(scenarioPath("trail"));
+  const World a(sc, kRobot);
+  const World b(sc, kRobot);
+  Scenario other_seed = sc;
+  other_seed.seed += 1;
+  const World c(other_seed, kRobot);
+  EXPECT_EQ(a.mjcf(), b.mjcf());
+  ASSERT_GT(a.model()->nhfielddata, 1000);
+  ASSERT_EQ(a.model()->nhfielddata, c.model()->nhfielddata);
+  int same = 0, differ = 0;
+  for (int i = 0; i < a.model()->nhfielddata; ++i) {
+    same += a.model()->hfield_data[i] == b.model()->hfield_data[i];
+    differ += a.model()->hfield_data[i] != c.model()->hfield_data[i];
+  }
+  EXPECT_EQ(same, a.model()->nhfielddata);
+  EXPECT_GT(differ, a.model()->nhfielddata / 2);
+  // The surface deviates from the mean by up to the roughness, and really is rough.
+  const Route& r = a.route();
+  double max_dev = 0.0;
+  for (double s = 4.0; s < 17.0; s += 0.1) {
+    const Eigen::Vector3d p = r.toWorld(s, 0.3);
+    max_dev = std::max(max_dev, std::abs(terrainHeight(a, p.x(), p.y()) - p.z()));
+  }
+  EXPECT_GT(max_dev, 0.5 * 0.04);
+  EXPECT_LT(max_dev, 0.04 + 1e-6);
+}
+
+TEST(World, GroundPatchesCarryTheirFrictionAndSoftness) {
+  const Scenario sc = parseScenario(R"(name: patches
+seed: 1
+duration: 10
+speed: 0.85
+route:
+  width: 2.0
+  segments:
+    - straight: {length: 4}
+    - turn: {angle: 90, radius: 1.5}
+    - ramp: {length: 4, grade: 10}
+    - stairs: {direction: up, steps: 4, rise: 0.15, run: 0.3}
+    - trail: {length: 4, roughness: 0.02}
+ground:
+  friction: 0.9
+  patches:
+    - {from: 1, to: 2, friction: 0.1}
+    - {from: 5, to: 8, soft: true}
+    - {from: 10, to: 11, friction: 0.2}
+    - {from: 12, to: 14, friction: 0.3}
+)",
+                                    "patches.yaml");
+  const World w(sc, kRobot);
+  const mjModel* m = w.model();
+  auto frictionAt = [&](double s) {
+    const Eigen::Vector3d p = w.route().toWorld(s, 0.2);
+    const int g = terrainGeomBelow(w, p.x(), p.y());
+    EXPECT_GE(g, 0);
+    return m->geom_friction[3 * g];
+  };
+  auto solrefAt = [&](double s) {
+    const Eigen::Vector3d p = w.route().toWorld(s, -0.3);
+    return m->geom_solref[mjNREF * terrainGeomBelow(w, p.x(), p.y())];
+  };
+  EXPECT_DOUBLE_EQ(frictionAt(0.5), 0.9);
+  EXPECT_DOUBLE_EQ(frictionAt(1.5), 0.1);  // straight
+  EXPECT_DOUBLE_EQ(frictionAt(2.5), 0.9);
+  EXPECT_DOUBLE_EQ(solrefAt(6.0), 0.05);   // turn + ramp
+  EXPECT_DOUBLE_EQ(solrefAt(7.5), 0.05);
+  EXPECT_DOUBLE_EQ(solrefAt(8.5), 0.02);   // MuJoCo's default
+  EXPECT_DOUBLE_EQ(frictionAt(10.5), 0.2); // stairs
+  EXPECT_DOUBLE_EQ(frictionAt(13.0), 0.3); // trail
+  EXPECT_DOUBLE_EQ(frictionAt(14.5), 0.9);
+  // Every terrain geom has priority over the robot's, so its friction is the contact's.
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_group[g] == kTerrainGroup) {
+      EXPECT_EQ(m->geom_priority[g], 1);
+    }
+  }
+}
+
+TEST(World, NarrowPassageWallsStandWhereTheScenarioSays) {
+  const World w(loadScenario(scenarioPath("narrow")), kRobot);
+  const mjtByte groups[mjNGROUP] = {0, 0, 1, 0, 0, 0};
+  const Eigen::Vector3d p = w.route().toWorld(7.0, 0.0, 1.0);
+  for (double dir : {1.0, -1.0}) {
+    const mjtNum pnt[3] = {p.x(), p.y(), p.z()};
+    const mjtNum vec[3] = {0.0, dir, 0.0};
+    int geom = -1;
+    EXPECT_NEAR(mj_ray(w.model(), w.data(), pnt, vec, groups, 1, -1, &geom), 0.35, 1e-9);
+    EXPECT_EQ(w.model()->geom_group[geom], kSurroundingsGroup);
+  }
+}
+
+TEST(World, ActorsMoveAtTheirSpeed) {
+  World w(loadScenario(scenarioPath("actors")), kRobot);
+  Actors& actors = w.actors();
+  ASSERT_EQ(actors.size(), 3u);
+  mjData* d = w.data();
+  const mjModel* m = w.model();
+  // The crossing car: 30 m at 5 m/s from t = 2 s, ping-pong forever.
+  const int id = actors.mocapId(0);
+  ASSERT_GE(id, 0);
+  EXPECT_EQ(m->body_mocapid[actors.bodyId(0)], id);
+  EXPECT_EQ(actors.actorOfBody(actors.bodyId(0)), 0);
+  EXPECT_EQ(actors.actorOfBody(0), -1);
+  auto pos = [&](double t) {
+    actors.update(t, d);
+    return Eigen::Vector3d(d->mocap_pos[3 * id], d->mocap_pos[3 * id + 1], d->mocap_pos[3 * id + 2]);
+  };
+  const Eigen::Vector3d first = w.route().toWorld(16.0, -15.0);
+  EXPECT_NEAR((pos(0.0) - first).norm(), 0.0, 1e-9);  // parked before its start
+  EXPECT_NEAR((pos(2.0) - first).norm(), 0.0, 1e-9);
+  const Eigen::Vector3d a = pos(3.0), b = pos(4.5);
+  EXPECT_NEAR((b - a).norm(), 5.0 * 1.5, 1e-9);
+  EXPECT_NEAR((b - a).normalized().dot(Eigen::Vector3d::UnitY()), 1.0, 1e-9);
+  EXPECT_NEAR((actors.velocity(0, 3.5) - Eigen::Vector3d(0.0, 5.0, 0.0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(actors.state(0, 3.5).yaw, std::numbers::pi / 2.0, 1e-9);
+  // Second pass comes back (t = 2 + 6 + 1).
+  EXPECT_NEAR((actors.velocity(0, 9.0) - Eigen::Vector3d(0.0, -5.0, 0.0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(std::abs(actors.state(0, 9.0).yaw), std::numbers::pi / 2.0, 1e-9);
+  EXPECT_NEAR((pos(9.0) - w.route().toWorld(16.0, 10.0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(d->mocap_quat[4 * id + 0], std::cos(actors.state(0, 9.0).yaw / 2.0), 1e-12);
+
+  // The first pedestrian walks once, 18 m at 1.3 m/s, then stays at its last point.
+  EXPECT_NEAR(actors.velocity(1, 1.0).norm(), 1.3, 1e-9);
+  EXPECT_NEAR((actors.state(1, 100.0).position - w.route().toWorld(0.0, 1.0)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(actors.velocity(1, 100.0).norm(), 0.0, 1e-12);
+
+  // Geoms of actors never collide and sit in the actor group.
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int body = m->geom_bodyid[g];
+    if (actors.actorOfBody(body) < 0) continue;
+    EXPECT_EQ(m->geom_group[g], kActorGroup);
+    EXPECT_EQ(m->geom_contype[g], 0);
+    EXPECT_EQ(m->geom_conaffinity[g], 0);
+  }
+  // After mj_forward the body is where the mocap pose put it.
+  pos(3.0);
+  mj_forward(m, d);
+  EXPECT_NEAR((Eigen::Vector3d(d->xpos[3 * actors.bodyId(0)], d->xpos[3 * actors.bodyId(0) + 1],
+                               d->xpos[3 * actors.bodyId(0) + 2]) -
+               a)
+                  .norm(),
+              0.0, 1e-9);
+}
+
+TEST(World, BadRobotFileIsAScenarioError) {
+  const Scenario sc = loadScenario(scenarioPath("narrow"));
+  EXPECT_THROW(World(sc, "/nonexistent/robot.xml"), ScenarioError);
+}
+
+}  // namespace
+}  // namespace coral::sim
