@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -454,23 +455,41 @@ class ScenarioParser {
       ss.push_back(L);
       pts.push_back(route.at(L));
     }
+    // Samples bucketed on a grid of cells one route width wide: samples closer than the width are in the
+    // same or neighbouring cells. For each sample, in order of s, the earliest conflicting one is reported.
     const std::size_t count = pts.size();
+    auto cellOf = [&](const Eigen::Vector3d& p) {
+      return std::pair<long, long>(static_cast<long>(std::floor(p.x() / w)), static_cast<long>(std::floor(p.y() / w)));
+    };
+    std::map<std::pair<long, long>, std::vector<std::size_t>> cells;
+    for (std::size_t j = 0; j < count; ++j) cells[cellOf(pts[j].position)].push_back(j);
     for (std::size_t j = 0; j < count; ++j) {
-      for (std::size_t i = 0; i < j && ss[j] - ss[i] > min_ds; ++i) {
-        const Eigen::Vector3d d = pts[j].position - pts[i].position;
-        if (d.head<2>().norm() >= w) continue;
-        if (std::abs(d.z()) <= kOverlapHeightTolerance) continue;
-        const Segment& a = sc.route.segments[pts[i].segment];
-        const Segment& b = sc.route.segments[pts[j].segment];
-        std::ostringstream msg;
-        msg.precision(3);
-        msg << "the route overlaps itself at different heights: segment " << pts[j].segment + 1 << " ("
-            << toString(b.type) << ", line " << b.mark.line << ") at s = " << ss[j] << " m comes within "
-            << d.head<2>().norm() << " m of segment " << pts[i].segment + 1 << " (" << toString(a.type)
-            << ", line " << a.mark.line << ") at s = " << ss[i] << " m, " << std::abs(d.z())
-            << " m higher or lower (route width " << w << " m)";
-        r_.fail(segment_nodes_[pts[j].segment], "segments", msg.str());
+      const auto [cx, cy] = cellOf(pts[j].position);
+      std::size_t first = count;
+      for (long dx = -1; dx <= 1; ++dx) {
+        for (long dy = -1; dy <= 1; ++dy) {
+          const auto it = cells.find({cx + dx, cy + dy});
+          if (it == cells.end()) continue;
+          for (std::size_t i : it->second) {
+            if (i >= first || !(ss[j] - ss[i] > min_ds)) continue;
+            const Eigen::Vector3d d = pts[j].position - pts[i].position;
+            if (d.head<2>().norm() < w && std::abs(d.z()) > kOverlapHeightTolerance) first = i;
+          }
+        }
       }
+      if (first == count) continue;
+      const std::size_t i = first;
+      const Eigen::Vector3d d = pts[j].position - pts[i].position;
+      const Segment& a = sc.route.segments[pts[i].segment];
+      const Segment& b = sc.route.segments[pts[j].segment];
+      std::ostringstream msg;
+      msg.precision(3);
+      msg << "the route overlaps itself at different heights: segment " << pts[j].segment + 1 << " ("
+          << toString(b.type) << ", line " << b.mark.line << ") at s = " << ss[j] << " m comes within "
+          << d.head<2>().norm() << " m of segment " << pts[i].segment + 1 << " (" << toString(a.type)
+          << ", line " << a.mark.line << ") at s = " << ss[i] << " m, " << std::abs(d.z())
+          << " m higher or lower (route width " << w << " m)";
+      r_.fail(segment_nodes_[pts[j].segment], "segments", msg.str());
     }
   }
 

@@ -17,13 +17,13 @@
 //   seed: unsigned integer           (required) seeds every random generator of the run
 //   duration: s > 0                  (required) simulated time limit
 //   speed: 0 < m/s <= 3              (required) default walking speed; segments may override it
-//   route:                           (required)
+//   route:                           (required; the route starts at the world origin heading along +x)
 //     width: 0 < m <= 10             (required) walkable width of the terrain swept along the route
 //     segments:                      (required, non-empty list) each item is a one-key map:
 //       - straight: {length}                         flat, length > 0 m
 //       - turn: {angle, radius}                      flat arc; angle in degrees, + left, 0 < |angle| <= 360;
 //                                                    radius >= width / 2; length = radius * |angle|
-//       - stairs: {direction, steps, rise, run}      direction up|down; steps integer >= 1; rise > 0 m,
+//       - stairs: {direction, steps, rise, run}      direction up|down; steps integer 1..1000; rise > 0 m,
 //                                                    run > 0 m, atan(rise/run) <= 45 deg; length = steps*run.
 //                                                    Riser k (k = 0..steps-1) is at s0 + k*run, so the
 //                                                    surface at s0 is already the first tread and the last
@@ -33,10 +33,12 @@
 //                                                    (negative = down), surface linear in s
 //       - trail: {length, roughness, grade: 0, wavelength: 1.0}
 //                                                    rough height field: mean surface like a ramp of the
-//                                                    given grade; roughness >= 0 m is the peak deviation
-//                                                    from the mean (smooth seeded noise, tapered to zero
-//                                                    over the first and last metre); wavelength > 0 m is
-//                                                    the noise's lattice spacing
+//                                                    given grade (degrees, [-45, 45]); roughness in
+//                                                    [0, 0.5] m is the peak deviation from the mean (smooth
+//                                                    noise from the seed, tapered to zero over the first
+//                                                    and last metre, or quarter of the length if shorter);
+//                                                    wavelength in [0.05, 100] m is the noise's lattice
+//                                                    spacing
 //       Every segment also takes an optional `speed: 0 < m/s <= 3` (default: the scenario's speed).
 //       Only stairs, ramps and trails change height; turns and straights are flat. The route must not
 //       overlap itself at different heights (overlapping at the same height, e.g. a loop closing on its
@@ -44,7 +46,8 @@
 //   surroundings:                    (optional list) static things the radar sees, each a one-key map:
 //       - wall: {from, to, offset, height, thickness: 0.15}
 //                 follows the route from s = from to s = to (from < to) at the lateral offset, as boxes from
-//                 the ground up to `height` above the local route surface; height > 0, thickness > 0
+//                 the ground up to `height` above the local route surface; height > 0, thickness > 0; along
+//                 a turn it must stay outside the turn's centre
 //       - partition: {s, offset, length, height, thickness: 0.1, yaw: 0}
 //                 a free-standing panel, `length` long, along the route heading at s turned by yaw (deg)
 //       - pillar: {s, offset, radius, height}        vertical cylinder
@@ -58,7 +61,7 @@
 //     Walls, partitions, pillars and trees stand on the base ground plane (just below the lowest route
 //     height) and reach `height` above the route surface at their s.
 //   ground:                          (optional map)
-//     friction: > 0                  (default 1.0) sliding friction of the terrain
+//     friction: 0 < mu <= 10         (default 1.0) sliding friction of the terrain
 //     patches:                       (optional list) of maps {from, to, friction: ground friction,
 //                                    soft: false}; each needs friction or soft; patches must not overlap.
 //                                    A soft patch uses a soft contact (solref 0.05 1, solimp 0.5 0.95 0.02).
@@ -67,7 +70,7 @@
 //           type   car (4.5 x 1.8 x 1.5 m) | bus (12 x 2.5 x 3 m) | pedestrian (capsule 0.5 m wide, 1.75 m)
 //           path   list of >= 2 points {s, offset}; the actor's ground point is at the route surface
 //                  height at s; consecutive points must differ
-//           speed  > 0 m/s along the path; start >= 0 s: it waits at the first point until then
+//           speed  0 < m/s <= 50 along the path; start >= 0 s: it waits at the first point until then
 //           repeat number of extra passes after the first: 0 = once, N = N more, -1 = forever.
 //                  Passes alternate direction (ping-pong) unless loop: true, which restarts every pass
 //                  at the first point (a jump, like a stream of cars). After the last pass it stays put.

@@ -313,8 +313,8 @@ class MjcfBuilder {
       x << "    <body name=\"" << name << "\">\n" << kStaticInertial << geoms << "    </body>\n";
       quiet.push_back(name);
     }
-    x << "    <body name=\"static_drawn\">\n" << kStaticInertial << visual_.str() << "    </body>\n" << parked_.str() << actors_.mjcf()
-      << "  </worldbody>\n";
+    x << "    <body name=\"static_drawn\">\n" << kStaticInertial << visual_.str() << "    </body>\n"
+      << parked_.str() << actors_.mjcf() << "  </worldbody>\n";
     quiet.push_back("static_drawn");
     quiet.insert(quiet.end(), parked_names_.begin(), parked_names_.end());
     for (std::size_t i = 0; i < actors_.size(); ++i) quiet.push_back(actors_.name(i));

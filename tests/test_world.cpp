@@ -37,9 +37,9 @@ int terrainGeomBelow(const World& w, double x, double y) {
   return geom;
 }
 
-class ShortScenario : public ::testing::TestWithParam<const char*> {};
+class WorldOfScenario : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(ShortScenario, CompilesAndTheRobotStandsOnItsFeet) {
+TEST_P(WorldOfScenario, CompilesAndTheRobotStandsOnItsFeet) {
   const Scenario sc = loadScenario(scenarioPath(GetParam()));
   const World w(sc, kRobot);
   const mjModel* m = w.model();
@@ -83,7 +83,7 @@ TEST_P(ShortScenario, CompilesAndTheRobotStandsOnItsFeet) {
   for (int i = 0; i < m->nq; ++i) EXPECT_EQ(m->key_qpos[i], d->qpos[i]);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, ShortScenario,
+INSTANTIATE_TEST_SUITE_P(Scenarios, WorldOfScenario,
                          ::testing::Values("flat_loop", "slope", "stairs", "trail", "narrow", "actors",
                                            "mixed_loop"));
 
