@@ -283,7 +283,7 @@ void GaitController::compute(const mjData* data, const GaitCommand& command, con
       if (t >= leg.next_plan && tau_s < 0.75) {
         leg.target = planFoothold(data, leg, command, (1.0 - tau_s) * swing_time, probe);
         leg.lift = swingLift(probe, leg, p.z() + 1.0, m->geom_size[3 * leg.foot_geom]);
-        leg.next_plan = t + 0.01;  // replan at 100 Hz: footholds follow the trunk's velocity
+        leg.next_plan = t + options_.replan_period;  // footholds follow the trunk's velocity
       }
       const SwingProfile profile = swingProfile(tau_s);
       Eigen::Vector3d target_pos = leg.lift_off + (leg.target - leg.lift_off) * profile.along;

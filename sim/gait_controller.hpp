@@ -45,6 +45,7 @@ struct GaitOptions {
   // Swing-foot Cartesian PD (N/m, N s/m).
   double kp_swing = 2500.0, kd_swing = 40.0;
   double raibert_gain = 0.08;     // s, foothold shift per m/s of velocity error
+  double replan_period = 0.04;    // s between foothold replans during a swing (about 4 per swing)
 };
 
 class GaitController {

@@ -55,11 +55,11 @@ GaitCommand RouteFollower::command(double t, double dt, const Eigen::Vector3d& p
   GaitCommand c;
   c.walk = t >= options_.start_delay && !finished_;
   c.velocity = speed_ * direction;
-  c.yaw = route_.at(s_ + 0.5 * options_.lookahead).heading;
+  c.yaw = here.heading;
   c.yaw = yaw + wrapAngle(c.yaw - yaw);  // nearest equivalent angle: no spin through 2 pi
   c.yaw_rate = speed_ * curvature;
   const double stair_slope = std::tan(29.0 * M_PI / 180.0);
-  c.height = height_ + options_.trunk_height + options_.slope_raise * std::clamp(slope_ / stair_slope, -1.0, 1.0);
+  c.height = height_ + options_.trunk_height + options_.slope_raise * std::min(1.0, std::abs(slope_) / stair_slope);
   c.climb_rate = speed_ * slope_;
   c.pitch = -std::atan(slope_);  // nose up (negative pitch about y) when the surface rises ahead
   return c;

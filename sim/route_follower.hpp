@@ -16,7 +16,7 @@ struct RouteFollowerOptions {
   double trunk_height = 0.53;   // m, trunk centre over the surface when level (legs at about 0.49 m)
   // m, trunk raised by this on a 29 deg (stair) climb and lowered by it on a descent: footholds land ahead
   // of the hips, higher up a climb (legs fold) and lower down a descent (legs stretch).
-  double slope_raise = 0.04;
+  double slope_raise = 0.02;
   double hip_distance = 0.40;   // m, hips ahead of and behind the trunk centre (the robot's geometry)
   double stance_window = 0.15;  // m either side of a hip: where its feet stand during a stance
   double smoothing_time = 0.1;  // s, low-pass of the surface height and slope (stairs are steps)
