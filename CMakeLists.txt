@@ -22,7 +22,9 @@ find_package(benchmark REQUIRED)
 set(CORAL_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 add_compile_definitions(CORAL_SOURCE_DIR="${CORAL_SOURCE_DIR}")
 
+add_subdirectory(messages)
 add_subdirectory(sim)
+add_subdirectory(sensors)
 add_subdirectory(apps)
 
 enable_testing()

@@ -1,0 +1,67 @@
+#pragma once
+// Small helpers of the dataset module: a row reader for delimited text files that checks every field
+// (with DatasetError naming the file, line and column on the first problem), and shortest round-trip
+// number formatting.
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "messages/dataset.hpp"
+
+namespace coral::msg {
+
+// Appends the shortest text that reads back as exactly `value` (std::to_chars), e.g. "0.1", "-0", "1e-300".
+void appendNumber(std::string& out, double value);
+void appendNumber(std::string& out, std::uint64_t value);
+
+// Parses a whole field as a double (std::from_chars; surrounding spaces and one leading '+' allowed).
+// Returns false if the text is not a number or is out of double's range (then *out_of_range is set, if
+// given). NaN and inf parse.
+bool parseDouble(std::string_view text, double& value, bool* out_of_range = nullptr);
+// Parses a whole field as a non-negative integer. Returns false if it is not one or does not fit.
+bool parseUnsigned(std::string_view text, std::uint64_t& value);
+// `text` without surrounding spaces and tabs.
+std::string_view trim(std::string_view text);
+
+// Reads a text table row by row. The whole file is read at construction. Lines end with "\n" or "\r\n";
+// blank lines are skipped everywhere.
+//   kCsv:        fields separated by ',', the first non-blank line a header that must match `columns`.
+//   kWhitespace: fields separated by runs of spaces or tabs, no header, lines starting with '#' skipped.
+// Every data row must have exactly columns.size() fields.
+class RowReader {
+ public:
+  enum class Format { kCsv, kWhitespace };
+  // Throws DatasetError when the file is missing or unreadable, or (kCsv) the header is wrong.
+  RowReader(std::string path, Format format, std::vector<std::string> columns);
+
+  // Advances to the next data row; false at the end of the file. Throws on a wrong number of fields.
+  bool next();
+
+  int line() const { return line_; }
+  const std::string& path() const { return path_; }
+  const std::string& column(std::size_t i) const { return columns_[i]; }
+  std::string_view text(std::size_t i) const { return fields_[i]; }
+
+  double finite(std::size_t i) const;              // a finite number
+  double finiteOrNan(std::size_t i) const;         // a finite number or NaN
+  std::uint64_t count(std::size_t i) const;        // a non-negative integer
+  bool flag(std::size_t i) const;                  // 0 or 1
+
+  [[noreturn]] void fail(std::size_t i, const std::string& message) const;  // about field i of this row
+  [[noreturn]] void failLine(const std::string& message) const;             // about this row
+
+ private:
+  bool nextLine(std::string_view& line);
+  void split(std::string_view line);
+
+  std::string path_;
+  Format format_;
+  std::vector<std::string> columns_;
+  std::string data_;
+  std::size_t pos_ = 0;
+  int line_ = 0;
+  std::vector<std::string_view> fields_;
+};
+
+}  // namespace coral::msg
