@@ -1,2 +1,2 @@
 add_executable(coral coral_main.cpp)
-target_link_libraries(coral PRIVATE coral_sim CLI11::CLI11)
+target_link_libraries(coral PRIVATE coral_sensors coral_sim CLI11::CLI11)

@@ -2,12 +2,14 @@
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <string>
 
+#include "sensors/sensor_suite.hpp"
 #include "sim/scenario.hpp"
 #include "sim/simulation.hpp"
 #include "sim/world.hpp"
@@ -20,6 +22,7 @@ constexpr int kExitFell = 1;       // the robot fell: the run is written but fai
 constexpr int kExitBadInput = 2;   // bad scenario, bad arguments, unwritable output
 
 const std::string kRobotModel = std::string(CORAL_SOURCE_DIR) + "/models/spot_like.xml";
+const std::string kRobotUrdf = std::string(CORAL_SOURCE_DIR) + "/models/spot_like.urdf";
 
 // Refuses to write into a folder that already holds results: nothing already written is lost.
 void prepareOutput(const fs::path& out, bool force) {
@@ -50,6 +53,7 @@ int runSim(const std::string& scenario_path, std::string out, std::optional<std:
     xml << world.mjcf();
   }
   coral::sim::Simulation simulation(world);
+  coral::sensors::SensorSuite sensors(world, {}, out, kRobotUrdf);
   const bool show = !quiet && isatty(STDERR_FILENO);
   auto progress = [&](const coral::sim::Simulation& s) {
     if (!show) return;
@@ -58,9 +62,20 @@ int runSim(const std::string& scenario_path, std::string out, std::optional<std:
                  s.follower().progress(), total, 100.0 * s.follower().progress() / std::max(total, 1e-9));
     std::fflush(stderr);
   };
-  const coral::sim::RunSummary summary = simulation.run(scenario.duration, out, progress);
+  const coral::sim::RunSummary summary =
+      simulation.run(scenario.duration, out, progress,
+                     [&](mjData* d, const coral::sim::StepStart& start) { sensors.observe(d, start); });
+  sensors.flush();
   if (show) std::fprintf(stderr, "\n");
   coral::sim::writeSummary(summary, (fs::path(out) / "summary.json").string());
+  const coral::sensors::SensorCounts& c = sensors.counts();
+  std::vector<int> per_scan = c.points_per_scan;
+  std::sort(per_scan.begin(), per_scan.end());
+  if (!per_scan.empty())
+    std::printf("radar: %ld scans, points per scan min %d / median %d / max %d, %.1f %% dynamic, %.1f %% elevation outliers\n",
+                c.radar_scans, per_scan.front(), per_scan[per_scan.size() / 2], per_scan.back(),
+                100.0 * c.dynamic_points / std::max(1L, c.radar_points),
+                100.0 * c.elevation_outliers / std::max(1L, c.radar_points));
 
   std::printf("%s (seed %llu): %.1f s simulated, %.1f of %.1f m, %.2f m/s mean, elevation gain %.2f m\n",
               scenario.name.c_str(), static_cast<unsigned long long>(summary.seed), summary.duration, summary.progress,

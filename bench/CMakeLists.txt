@@ -1,3 +1,5 @@
 # Benchmarks (Google Benchmark). Performance targets are ratios measured in one run, never timed tests.
 add_executable(bench_sim bench_sim.cpp)
-target_link_libraries(bench_sim PRIVATE coral_sim benchmark::benchmark)
+target_link_libraries(bench_sim PRIVATE coral_sensors coral_sim benchmark::benchmark)
+add_executable(bench_radar bench_radar.cpp)
+target_link_libraries(bench_radar PRIVATE coral_sensors benchmark::benchmark)

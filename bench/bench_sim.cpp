@@ -1,13 +1,18 @@
-// Cost of the whole `coral sim` loop (controller, route follower, actors, fall checks, ground-truth
-// files) against bare mj_step on the same model and trajectory. The bare run replays the loop's own
-// joint torques from the same initial state, so it steps through the very same contacts.
+// Cost of the whole `coral sim` loop against bare mj_step on the same model and trajectory, in one run:
+//   loop_over_bare     controller, route follower, actors, fall checks, ground-truth files
+//   sensors_over_bare  what the sensors add on top (radar, IMU, encoders, contacts, dataset files)
+//   radar_ms_per_scan  one radar frame (a twin radar timed on its own at 20 Hz)
+// The bare run replays the loop's own joint torques from the same initial state, so it steps through the
+// very same contacts (checked bit for bit).
 //   build/bench/bench_sim --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <vector>
 
+#include "sensors/sensor_suite.hpp"
 #include "sim/scenario.hpp"
 #include "sim/simulation.hpp"
 #include "sim/world.hpp"
@@ -23,8 +28,8 @@ void simLoopAgainstBarePhysics(benchmark::State& state, const std::string& name)
   const auto scenario = coral::sim::loadScenario(kRoot + "/scenarios/" + name + ".yaml");
   const double seconds = 10.0;
   const fs::path out = fs::temp_directory_path() / ("coral_bench_" + name);
-  double loop_time = 0.0, bare_time = 0.0;
-  long steps = 0;
+  double loop_time = 0.0, bare_time = 0.0, sensor_time = 0.0, radar_time = 0.0;
+  long steps = 0, scans = 0;
   for (auto _ : state) {
     fs::remove_all(out);
     fs::create_directories(out);
@@ -38,6 +43,30 @@ void simLoopAgainstBarePhysics(benchmark::State& state, const std::string& name)
     const auto summary = simulation.run(seconds, out.string());
     loop_time += std::chrono::duration<double>(Clock::now() - start).count();
     if (summary.fall) state.SkipWithError("the robot fell");
+
+    // The same loop with every sensor recording a dataset; the sensors' own time is what they add.
+    {
+      const fs::path data = out / "dataset";
+      fs::create_directories(data);
+      coral::sim::World sensed(scenario, kRoot + "/models/spot_like.xml");
+      coral::sim::Simulation loop(sensed);
+      coral::sensors::SensorSuite suite(sensed, {}, data.string(), kRoot + "/models/spot_like.urdf");
+      coral::sensors::Radar twin(sensed.model(), sensed.actors(), {}, 99);
+      long k = 0;
+      loop.run(seconds, "", {}, [&](mjData* d, const coral::sim::StepStart& s) {
+        auto t0 = Clock::now();
+        suite.observe(d, s);
+        sensor_time += std::chrono::duration<double>(Clock::now() - t0).count();
+        if (s.time + 1e-9 >= k / 20.0) {
+          ++k;
+          t0 = Clock::now();
+          benchmark::DoNotOptimize(twin.scan(d, s.time));
+          radar_time += std::chrono::duration<double>(Clock::now() - t0).count();
+        }
+      });
+      suite.flush();
+      scans += k;
+    }
 
     // Replay: rerun the loop's controls step by step with nothing but mj_step.
     mjModel* m = world.model();
@@ -67,6 +96,8 @@ void simLoopAgainstBarePhysics(benchmark::State& state, const std::string& name)
   state.counters["loop_steps_per_s"] = steps / loop_time;
   state.counters["bare_steps_per_s"] = steps / bare_time;
   state.counters["loop_over_bare"] = loop_time / bare_time;
+  state.counters["sensors_over_bare"] = sensor_time / bare_time;
+  state.counters["radar_ms_per_scan"] = 1e3 * radar_time / std::max(1L, scans);
 }
 
 }  // namespace

@@ -98,18 +98,32 @@ Actors::Actors(const Scenario& scenario, const Route& route) {
     Actor a;
     a.spec = scenario.actors[i];
     a.name = "actor_" + std::to_string(i);
+    std::vector<Eigen::Vector3d> points;
     for (const PathPoint& p : a.spec.path) {
-      const Eigen::Vector3d w = route.toWorld(p.s, p.offset, 0.0);
-      if (!a.points.empty() && (w - a.points.back()).norm() < 1e-9) continue;
-      a.points.push_back(w);
+      // An occluder waits out of sight, under the ground, until its fault lays its path.
+      points.push_back(a.spec.occluder ? Eigen::Vector3d(p.s, p.offset, kHiddenDepth) : route.toWorld(p.s, p.offset, 0.0));
     }
-    a.cumulative.push_back(0.0);
-    for (std::size_t k = 1; k < a.points.size(); ++k) {
-      a.cumulative.push_back(a.cumulative.back() + (a.points[k] - a.points[k - 1]).norm());
-    }
-    a.pass_length = a.cumulative.back();
     actors_.push_back(std::move(a));
+    setPoints(actors_.back(), points);
   }
+}
+
+void Actors::setPoints(Actor& a, const std::vector<Eigen::Vector3d>& points) {
+  a.points.clear();
+  for (const Eigen::Vector3d& w : points) {
+    if (!a.points.empty() && (w - a.points.back()).norm() < 1e-9) continue;
+    a.points.push_back(w);
+  }
+  a.cumulative.assign(1, 0.0);
+  for (std::size_t k = 1; k < a.points.size(); ++k) {
+    a.cumulative.push_back(a.cumulative.back() + (a.points[k] - a.points[k - 1]).norm());
+  }
+  a.pass_length = a.cumulative.back();
+}
+
+void Actors::retarget(std::size_t i, const std::vector<Eigen::Vector3d>& points) {
+  if (points.size() < 2) throw std::runtime_error("an actor's path needs two points");
+  setPoints(actors_.at(i), points);
 }
 
 std::string Actors::mjcf() const {

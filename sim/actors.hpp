@@ -67,6 +67,10 @@ class Actors {
   int mocapId(std::size_t i) const { return actors_.at(i).mocap; }  // -1 before bind()
   // Index of the actor that owns body `body_id` (e.g. m->geom_bodyid[geom] of a ray hit), or -1.
   int actorOfBody(int body_id) const;
+  // Lays a new world path for actor i (a radar_occlusion bus, when its fault begins).
+  void retarget(std::size_t i, const std::vector<Eigen::Vector3d>& points);
+
+  static constexpr double kHiddenDepth = -50.0;  // m: where an occluder waits, out of every sensor's sight
 
  private:
   struct Actor {
@@ -78,6 +82,7 @@ class Actors {
     int body = -1;
     int mocap = -1;
   };
+  static void setPoints(Actor& a, const std::vector<Eigen::Vector3d>& points);
   std::vector<Actor> actors_;
 };
 

@@ -319,6 +319,7 @@ constexpr Range kYawRange{-360.0, 360.0, false, false};
 
 // Samples of the centre line closer than this in height count as "the same height".
 constexpr double kOverlapHeightTolerance = 0.05;  // m
+constexpr double kOcclusionCrossing = 30.0;  // m an occluding bus drives across the robot's way
 constexpr double kOverlapSampleStep = 0.1;        // m
 
 class ScenarioParser {
@@ -346,7 +347,7 @@ class ScenarioParser {
     }
     // Top-level sections. A new section is one more name here and one more parse function below.
     r_.checkKeys(root, "scenario",
-                 {"name", "seed", "duration", "speed", "route", "surroundings", "ground", "actors"});
+                 {"name", "seed", "duration", "speed", "route", "surroundings", "ground", "actors", "faults"});
     Scenario sc;
     sc.file = r_.filename();
     sc.name = r_.text(root, "name");
@@ -358,6 +359,7 @@ class ScenarioParser {
     if (findKey(root, "ground", &node)) parseGround(node, sc);
     if (findKey(root, "surroundings", &node)) parseSurroundings(node, sc);
     if (findKey(root, "actors", &node)) parseActors(node, sc);
+    if (findKey(root, "faults", &node)) parseFaults(node, sc);
     return sc;
   }
 
@@ -528,15 +530,20 @@ class ScenarioParser {
       }
       p.friction = r_.number(item, "friction", sc.ground.friction, Range{0.0, 10.0, true, false});
       p.soft = r_.boolean(item, "soft", false);
-      for (const GroundPatch& q : sc.ground.patches) {
-        if (p.from < q.to && q.from < p.to) {
-          r_.fail(r_.child(item, "from"), "from",
-                  "patch [" + fmt(p.from) + ", " + fmt(p.to) + "] overlaps the patch at line " +
-                      std::to_string(q.mark.line) + " [" + fmt(q.from) + ", " + fmt(q.to) + "]");
-        }
-      }
-      sc.ground.patches.push_back(p);
+      addPatch(r_.child(item, "from"), sc, p);
     }
+  }
+
+  // Ground patches (from `ground.patches` and `icy_ground` faults) kept sorted and non-overlapping.
+  void addPatch(const YAML::Node& where, Scenario& sc, const GroundPatch& p) {
+    for (const GroundPatch& q : sc.ground.patches) {
+      if (p.from < q.to && q.from < p.to) {
+        r_.fail(where, "from",
+                "patch [" + fmt(p.from) + ", " + fmt(p.to) + "] overlaps the patch at line " +
+                    std::to_string(q.mark.line) + " [" + fmt(q.from) + ", " + fmt(q.to) + "]");
+      }
+    }
+    sc.ground.patches.push_back(p);
     std::sort(sc.ground.patches.begin(), sc.ground.patches.end(),
               [](const GroundPatch& a, const GroundPatch& b) { return a.from < b.from; });
   }
@@ -651,12 +658,131 @@ class ScenarioParser {
     }
   }
 
+  // ----------------------------------------------------------------------------------- faults
+
+  std::array<double, 3> vector3(const YAML::Node& map, const std::string& key) const {
+    std::array<double, 3> v{};
+    if (!r_.has(map, key)) return v;
+    const YAML::Node list = r_.sequenceChild(map, key);
+    if (list.size() != 3) r_.fail(list, key, "needs 3 numbers [x, y, z] (got " + std::to_string(list.size()) + ")");
+    for (std::size_t k = 0; k < 3; ++k) {
+      YAML::Node item = list[k];
+      if (!item.IsScalar()) r_.fail(item, key, "needs numbers");
+      double value = 0.0;
+      if (!YAML::convert<double>::decode(item, value) || !std::isfinite(value)) {
+        r_.fail(item, key, "needs finite numbers (got '" + item.Scalar() + "')");
+      }
+      v[k] = value;
+    }
+    return v;
+  }
+
+  void parseFaults(const YAML::Node& node, Scenario& sc) {
+    r_.expectSequence(node, "faults");
+    for (const YAML::Node& item : node) {
+      YAML::Node body;
+      const std::string kind = r_.singleKeyItem(
+          item, "faults",
+          {"radar_dropout", "radar_clutter", "radar_occlusion", "imu_bias_step", "encoder_dropout", "icy_ground"}, body);
+      FaultSpec f;
+      f.mark = YamlReader::mark(item);
+      auto window = [&] {
+        f.start = r_.number(body, "start", kNonNegative);
+        f.end = r_.number(body, "end", kPositive);
+        if (f.end <= f.start) r_.fail(body, "end", "must be after start (" + std::to_string(f.start) + " s)");
+      };
+      if (kind == "radar_dropout") {
+        r_.checkKeys(body, kind, {"start", "end"});
+        f.type = FaultType::RadarDropout;
+        window();
+      } else if (kind == "radar_clutter") {
+        r_.checkKeys(body, kind, {"start", "end", "rate"});
+        f.type = FaultType::RadarClutter;
+        window();
+        f.rate = r_.number(body, "rate", 10.0, kPositive);
+      } else if (kind == "radar_occlusion") {
+        r_.checkKeys(body, kind, {"start", "end", "distance"});
+        f.type = FaultType::RadarOcclusion;
+        window();
+        f.distance = r_.number(body, "distance", 3.0, Range{1.0, 10.0, false, false});
+        ActorSpec bus;
+        bus.type = ActorType::Bus;
+        bus.occluder = true;
+        bus.start = f.start;
+        bus.speed = kOcclusionCrossing / (f.end - f.start);
+        bus.path = {PathPoint{0.0, 0.0}, PathPoint{0.0, 1.0}};  // replaced when the fault begins
+        bus.mark = f.mark;
+        f.actor = static_cast<int>(sc.actors.size());
+        sc.actors.push_back(bus);
+      } else if (kind == "imu_bias_step") {
+        r_.checkKeys(body, kind, {"start", "gyro", "accel"});
+        f.type = FaultType::ImuBiasStep;
+        f.start = r_.number(body, "start", kNonNegative);
+        f.end = std::numeric_limits<double>::infinity();
+        f.gyro = vector3(body, "gyro");
+        f.accel = vector3(body, "accel");
+      } else if (kind == "encoder_dropout") {
+        r_.checkKeys(body, kind, {"start", "end", "joints"});
+        f.type = FaultType::EncoderDropout;
+        window();
+        f.joints = encoderJoints(body);
+      } else {
+        r_.checkKeys(body, kind, {"from", "to", "friction"});
+        f.type = FaultType::IcyGround;
+        f.from = arc(body, "from");
+        f.to = arc(body, "to");
+        if (f.to <= f.from) r_.fail(body, "to", "must be beyond from (" + std::to_string(f.from) + " m)");
+        f.friction = r_.number(body, "friction", 0.05, kPositive);
+        f.start = 0.0;
+        f.end = std::numeric_limits<double>::infinity();
+        addPatch(body, sc, GroundPatch{f.from, f.to, f.friction, false, f.mark});
+      }
+      for (const FaultSpec& other : sc.faults) {
+        if (other.type == f.type && f.type != FaultType::IcyGround && f.start < other.end && other.start < f.end) {
+          r_.fail(item, kind, "overlaps the " + std::string(toString(f.type)) + " window on line " +
+                                  std::to_string(other.mark.line));
+        }
+      }
+      sc.faults.push_back(f);
+    }
+  }
+
+  std::vector<std::string> encoderJoints(const YAML::Node& body) const {
+    static const std::vector<std::string> kAll = {"FL_hip_x", "FL_hip_y", "FL_knee", "FR_hip_x", "FR_hip_y", "FR_knee",
+                                                  "HL_hip_x", "HL_hip_y", "HL_knee", "HR_hip_x", "HR_hip_y", "HR_knee"};
+    if (!r_.has(body, "joints")) return kAll;
+    const YAML::Node joints = body["joints"];
+    if (joints.IsScalar() && joints.Scalar() == "all") return kAll;
+    r_.expectSequence(joints, "joints");
+    std::vector<std::string> names;
+    for (const YAML::Node& j : joints) {
+      const std::string name = j.IsScalar() ? j.Scalar() : "";
+      if (std::find(kAll.begin(), kAll.end(), name) == kAll.end()) {
+        r_.fail(j, "joints", "unknown joint '" + name + "' (joints are FL_hip_x ... HR_knee, or all)");
+      }
+      names.push_back(name);
+    }
+    return names;
+  }
+
   YamlReader r_;
   std::vector<YAML::Node> segment_nodes_;
   double route_length_ = 0.0;
 };
 
 }  // namespace
+
+const char* toString(FaultType type) {
+  switch (type) {
+    case FaultType::RadarDropout: return "radar_dropout";
+    case FaultType::RadarClutter: return "radar_clutter";
+    case FaultType::RadarOcclusion: return "radar_occlusion";
+    case FaultType::ImuBiasStep: return "imu_bias_step";
+    case FaultType::EncoderDropout: return "encoder_dropout";
+    case FaultType::IcyGround: return "icy_ground";
+  }
+  return "?";
+}
 
 Scenario parseScenario(const std::string& text, const std::string& filename) {
   ScenarioParser parser(filename);

@@ -74,9 +74,24 @@
 //           repeat number of extra passes after the first: 0 = once, N = N more, -1 = forever.
 //                  Passes alternate direction (ping-pong) unless loop: true, which restarts every pass
 //                  at the first point (a jump, like a stream of cars). After the last pass it stays put.
+//   faults:                          (optional list) stress on a time window, each a one-key map; every
+//                                    fault shows in the recorded dataset's metadata:
+//       - radar_dropout: {start, end}                the radar delivers empty scans
+//       - radar_clutter: {start, end, rate: 10}      false alarms and near clutter multiplied by rate > 0
+//       - radar_occlusion: {start, end, distance: 3} a bus crosses in front of the robot, `distance` m
+//                                                    ahead of where the robot is in the middle of the
+//                                                    window, taking the window to drive 30 m across
+//       - imu_bias_step: {start, gyro: [0,0,0], accel: [0,0,0]}
+//                                                    biases jump by these (rad/s, m/s^2) at start, for good
+//       - encoder_dropout: {start, end, joints: all} the listed joints (names like FL_knee, or `all`)
+//                                                    report no value (NaN, invalid)
+//       - icy_ground: {from, to, friction: 0.05}     foot slip: a ground patch of that friction from s = from
+//                                                    to s = to (added to ground.patches)
+//     start >= 0 and end > start (s); windows of one type must not overlap.
 // ---------------------------------------------------------------------------------------------------
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cstdint>
 #include <initializer_list>
 #include <limits>
@@ -208,6 +223,25 @@ struct ActorSpec {
   double start = 0.0;  // s
   int repeat = 0;      // extra passes, -1 forever
   bool loop = false;   // false: ping-pong; true: every pass from the first point
+  // A radar_occlusion fault's bus: its path is laid at `start` across the robot's way (Actors::retarget).
+  bool occluder = false;
+  SourceMark mark;
+};
+
+
+// ---------------------------------------------------------------------------------------- faults
+enum class FaultType { RadarDropout, RadarClutter, RadarOcclusion, ImuBiasStep, EncoderDropout, IcyGround };
+const char* toString(FaultType type);
+
+struct FaultSpec {
+  FaultType type = FaultType::RadarDropout;
+  double start = 0.0, end = 0.0;  // s (time window; imu_bias_step and icy_ground: end = +inf)
+  double rate = 10.0;             // radar_clutter multiplier
+  double distance = 3.0;          // radar_occlusion: m ahead of the robot
+  std::array<double, 3> gyro{}, accel{};  // imu_bias_step (rad/s, m/s^2)
+  std::vector<std::string> joints;        // encoder_dropout: joint names (all 12 when `all`)
+  double from = 0.0, to = 0.0, friction = 0.05;  // icy_ground (route arc lengths, m)
+  int actor = -1;                 // radar_occlusion: index of its bus in Scenario::actors
   SourceMark mark;
 };
 
@@ -223,6 +257,7 @@ struct Scenario {
   Surroundings surroundings;
   GroundSpec ground;
   std::vector<ActorSpec> actors;
+  std::vector<FaultSpec> faults;
 };
 
 // Reads and validates a scenario file. Throws ScenarioError (a missing file too).

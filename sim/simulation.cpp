@@ -23,7 +23,8 @@ Simulation::Simulation(World& world, SimulationOptions options)
       options_(options),
       controller_(world.model(), options.gait),
       follower_(world.route(), options.follower),
-      probe_(world.model(), world.data()) {
+      probe_(world.model(), world.data()),
+      occluder_laid_(world.scenario().faults.size(), 0) {
   const mjModel* m = world.model();
   trunk_body_ = mj_name2id(m, mjOBJ_BODY, "trunk");
   shank_geom_.assign(m->ngeom, 0);
@@ -37,9 +38,30 @@ Simulation::Simulation(World& world, SimulationOptions options)
   }
 }
 
+// A radar_occlusion fault begins: its bus drives across the robot's way, 15 m from one side to the other,
+// on a line `distance` ahead of where the robot will be in the middle of the window (it walks on).
+void Simulation::layOccluders(const Eigen::Vector3d& p, double yaw) {
+  const auto& faults = world_.scenario().faults;
+  for (std::size_t k = 0; k < faults.size(); ++k) {
+    const FaultSpec& f = faults[k];
+    if (f.type != FaultType::RadarOcclusion || occluder_laid_[k] || world_.data()->time < f.start) continue;
+    const Eigen::Vector3d ahead(std::cos(yaw), std::sin(yaw), 0.0), left(-std::sin(yaw), std::cos(yaw), 0.0);
+    const double ground = world_.route().at(follower_.progress()).position.z();
+    const double lead = f.distance + world_.route().at(follower_.progress()).speed * 0.5 * (f.end - f.start);
+    const Eigen::Vector3d centre(p.x() + lead * ahead.x(), p.y() + lead * ahead.y(), ground);
+    world_.actors().retarget(static_cast<std::size_t>(f.actor), {centre - 15.0 * left, centre + 15.0 * left});
+    occluder_laid_[k] = 1;
+  }
+}
+
 bool Simulation::step() {
   const mjModel* m = world_.model();
   mjData* d = world_.data();
+  start_.time = d->time;
+  start_.qpos.assign(d->qpos, d->qpos + m->nq);
+  start_.qvel.assign(d->qvel, d->qvel + m->nv);
+  const Eigen::Vector3d trunk_now(d->qpos[0], d->qpos[1], d->qpos[2]);
+  layOccluders(trunk_now, yawOf(d->qpos + 3));
   world_.actors().update(d->time, d);
   mj_step1(m, d);
   const Eigen::Vector3d p(d->xpos + 3 * trunk_body_);
@@ -82,7 +104,7 @@ std::optional<Fall> Simulation::checkFall() const {
 }
 
 RunSummary Simulation::run(double duration, const std::string& out_dir,
-                           const std::function<void(const Simulation&)>& progress) {
+                           const std::function<void(const Simulation&)>& progress, const Observer& observer) {
   const mjModel* m = world_.model();
   const mjData* d = world_.data();
   std::optional<GroundTruthWriter> truth;
@@ -104,6 +126,7 @@ RunSummary Simulation::run(double duration, const std::string& out_dir,
     const bool alive = step();
     ++summary.steps;
     if (truth) truth->record(d);
+    if (observer) observer(world_.data(), start_);
     if (shank_touching_) ++summary.shank_contact_steps;
     const Eigen::Vector3d p(d->xpos + 3 * trunk_body_);
     summary.distance_walked += (p - previous).norm();

@@ -1,6 +1,7 @@
 #pragma once
-// The step loop of `coral sim`: physics, the gait controller following the route, the actors, the ground
-// truth, and the watch for falls. Sensors (a later layer) read the same loop through `observer`.
+// The step loop of `coral sim`: physics, the gait controller following the route, the actors, the faults
+// that act on the world (an occluding bus), the ground truth, and the watch for falls. Sensors read the
+// loop through an observer called after every step.
 #include <functional>
 #include <optional>
 #include <string>
@@ -49,6 +50,13 @@ struct RunSummary {
   long steps = 0;
 };
 
+// The instant a step began, as the observer sees it after mj_step: the kinematics, contacts and contact
+// forces in mjData are of this instant, while mjData's qpos, qvel and time have moved one step on.
+struct StepStart {
+  double time = 0.0;
+  std::vector<mjtNum> qpos, qvel;
+};
+
 struct SimulationOptions {
   GaitOptions gait;
   RouteFollowerOptions follower;
@@ -62,18 +70,22 @@ class Simulation {
 
   // Runs until the route is done (plus extra_time), a fall, or `duration` of simulated time. Writes the
   // ground truth into `out_dir` when given. `progress(t)` is called about once per simulated second.
+  // `observer(data, start)` runs after every step (sensors); it may read mjData, never change the state.
+  using Observer = std::function<void(mjData*, const StepStart&)>;
   RunSummary run(double duration, const std::string& out_dir = "",
-                 const std::function<void(const Simulation&)>& progress = {});
+                 const std::function<void(const Simulation&)>& progress = {}, const Observer& observer = {});
 
   // One physics step with the controller (for benchmarks and sensors). Returns false once fallen.
   bool step();
 
   const World& world() const { return world_; }
   const RouteFollower& follower() const { return follower_; }
+  const StepStart& stepStart() const { return start_; }
   double time() const { return world_.data()->time; }
 
  private:
   std::optional<Fall> checkFall() const;
+  void layOccluders(const Eigen::Vector3d& p, double yaw);
 
   World& world_;
   SimulationOptions options_;
@@ -84,6 +96,8 @@ class Simulation {
   std::vector<char> shank_geom_, body_geom_;  // per geom: is a shank / is another non-foot robot geom
   std::optional<Fall> fall_;
   bool shank_touching_ = false;
+  StepStart start_;
+  std::vector<char> occluder_laid_;  // per scenario fault: its bus has been given its path
 };
 
 // Writes summary.json into dir.

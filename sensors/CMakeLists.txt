@@ -1,0 +1,11 @@
+# sensors: radar, IMU, joint encoders, contact sensors, noise and fault models. They read the
+# simulation (mjModel/mjData) and produce messages; they never write the simulation.
+add_library(coral_sensors
+  radar.cpp
+  imu.cpp
+  joint_encoders.cpp
+  contact_sensors.cpp
+  sensor_suite.cpp
+)
+target_include_directories(coral_sensors PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(coral_sensors PUBLIC coral_sim coral_messages mujoco::mujoco Eigen3::Eigen)
