@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <limits>
 #include <string>
 
 namespace coral::sim {
@@ -108,9 +109,10 @@ bool GaitController::footTouching(const mjData* data, const Leg& leg) const {
 }
 
 // Moves a foothold along the walking direction until it sits well inside a tread: a round foot on a
-// tread's nose rolls off, and a shank that leans over a riser hits its nose. A riser that rises away from
-// the foot must be `riser_margin` away (the shank leans over it late or early in stance); a drop away from
-// the foot only `edge_margin` (the foot's radius plus a little). Returns the shift (m) along `along`.
+// tread's nose rolls off, and a shank that leans over a riser hits its nose. A riser rising ahead of the
+// foot must be `riser_margin` away (climbing, the shank leans over it late in stance), one rising behind
+// it `riser_behind_margin` (descending, the knee is behind and above the foot); a drop either side only
+// `edge_margin` (the foot's radius plus a little). Returns the shift (m) along `along`.
 double GaitController::clearSpot(const TerrainProbe& probe, Eigen::Vector2d xy, const Eigen::Vector2d& along,
                                  double from_z) const {
   constexpr double kSpacing = 0.02;  // m between terrain samples
@@ -121,20 +123,21 @@ double GaitController::clearSpot(const TerrainProbe& probe, Eigen::Vector2d xy, 
     const Eigen::Vector2d p = xy + along * (k * kSpacing);
     h[k + kHalf] = probe.height(p.x(), p.y(), from_z, 0.0);
   }
-  const int riser = static_cast<int>(std::ceil(options_.riser_margin / kSpacing));
-  const int drop = static_cast<int>(std::ceil(options_.edge_margin / kSpacing));
+  auto samples = [](double margin) { return static_cast<int>(std::ceil(margin / kSpacing)); };
+  const int ahead = samples(options_.riser_margin), behind = samples(options_.riser_behind_margin);
+  const int drop = samples(options_.edge_margin);
   auto clear = [&](int c) {  // is sample c a safe foothold?
-    for (int k = c + 1; k <= std::min(2 * kHalf, c + riser); ++k) {   // ahead of the foot
+    for (int k = c + 1; k <= std::min(2 * kHalf, c + std::max(ahead, drop)); ++k) {
       const double jump = h[k] - h[k - 1];
-      if (jump > kJump || (jump < -kJump && k - c <= drop)) return false;
+      if ((jump > kJump && k - c <= ahead) || (jump < -kJump && k - c <= drop)) return false;
     }
-    for (int k = c - 1; k >= std::max(0, c - riser); --k) {          // behind the foot
+    for (int k = c - 1; k >= std::max(0, c - std::max(behind, drop)); --k) {
       const double jump = h[k] - h[k + 1];
-      if (jump > kJump || (jump < -kJump && c - k <= drop)) return false;
+      if ((jump > kJump && c - k <= behind) || (jump < -kJump && c - k <= drop)) return false;
     }
     return true;
   };
-  const int max_shift = kHalf - riser;
+  const int max_shift = kHalf - std::max(ahead, behind);
   for (int step = 0; step <= max_shift; ++step) {
     if (clear(kHalf + step)) return step * kSpacing;
     if (step > 0 && clear(kHalf - step)) return -step * kSpacing;
@@ -148,10 +151,18 @@ double GaitController::swingLift(const TerrainProbe& probe, const Leg& leg, doub
   constexpr int kSamples = 12;
   const double rise = leg.target.z() - kTouchdownDepth - leg.lift_off.z();
   double lift = 0.03;  // m, a minimum so that even flat ground sees the foot lifted
+  const Eigen::Vector2d way = (leg.target - leg.lift_off).head<2>();
+  const Eigen::Vector2d direction = way.norm() > 1e-6 ? Eigen::Vector2d(way.normalized()) : Eigen::Vector2d::Zero();
   for (int k = 1; k < kSamples; ++k) {
     const double fraction = static_cast<double>(k) / kSamples;
     const Eigen::Vector3d q = leg.lift_off + (leg.target - leg.lift_off) * fraction;
-    const double ground = probe.height(q.x(), q.y(), from_z, q.z() - foot_radius) + foot_radius;
+    // The shank trails behind and above the foot (knees point backwards): what it passes over counts too,
+    // so that going down a step the foot stays high until the shank has cleared the nose.
+    double ground = -std::numeric_limits<double>::infinity();
+    for (const double back : {0.0, 0.5 * options_.shank_trail, options_.shank_trail}) {
+      const Eigen::Vector2d xy = q.head<2>() - back * direction;
+      ground = std::max(ground, probe.height(xy.x(), xy.y(), from_z, q.z() - foot_radius) + foot_radius);
+    }
     const double needed = ground + options_.swing_clearance * 4.0 * fraction * (1.0 - fraction);
     const SwingProfile profile = swingProfile(phaseAtFraction(fraction));
     lift = std::max(lift, (needed - leg.lift_off.z() - rise * profile.height) / profile.bump);

@@ -34,10 +34,12 @@ struct GaitOptions {
   double period = 0.5;            // s, one trot cycle (paper robot: Spot trots at ~2 Hz)
   double duty = 0.6;              // stance share of a cycle: a walking trot with short 4-foot phases
   double swing_clearance = 0.09;  // m, swing foot over the terrain along its way (mid-swing)
+  double shank_trail = 0.12;      // m behind the swing foot whose terrain the trailing shank must clear
   double friction = 0.6;          // friction coefficient assumed when clipping stance forces
   double min_normal_force = 5.0;  // N, keeps stance feet loaded
   double edge_margin = 0.07;      // m, footholds keep this far from a drop (foot radius + margin)
-  double riser_margin = 0.11;     // m, and this far from a riser going up (the shank leans over it)
+  double riser_margin = 0.11;         // m, and this far from a riser rising ahead (the shank leans over it)
+  double riser_behind_margin = 0.16;  // m, and from one rising behind (descending, the knee trails high)
   // Trunk PD gains (accelerations per unit error).
   double kp_height = 250.0, kd_height = 30.0;
   double kp_attitude = 250.0, kd_attitude = 25.0;
