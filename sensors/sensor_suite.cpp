@@ -1,5 +1,7 @@
 #include "sensors/sensor_suite.hpp"
 
+#include "messages/csv.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -136,13 +138,28 @@ void SensorSuite::observe(mjData* data, const sim::StepStart& start) {
     }
     if (writer_) {
       writer_->write(scan);
-      char row[320];
+      std::string& row = truth_row_;
+      row.clear();
       for (const RadarPointTruth& p : truth.points) {
-        std::snprintf(row, sizeof(row), "%ld,%.17g,%s,%d,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,%.17g\n", index, t,
-                      toString(p.source), p.elevation_outlier ? 1 : 0, p.range, p.azimuth, p.elevation,
-                      p.radial_velocity, p.actor, truth.v_R.x(), truth.v_R.y(), truth.v_R.z());
-        radar_truth_ << row;
+        msg::appendNumber(row, static_cast<std::uint64_t>(index));
+        row += ',';
+        msg::appendNumber(row, t);
+        row += ',';
+        row += toString(p.source);
+        row += p.elevation_outlier ? ",1" : ",0";
+        for (const double v : {p.range, p.azimuth, p.elevation, p.radial_velocity}) {
+          row += ',';
+          msg::appendNumber(row, v);
+        }
+        row += ',';
+        row += std::to_string(p.actor);
+        for (const double v : {truth.v_R.x(), truth.v_R.y(), truth.v_R.z()}) {
+          row += ',';
+          msg::appendNumber(row, v);
+        }
+        row += '\n';
       }
+      radar_truth_ << row;
     }
   }
   if (due(imu_k_, options_.imu.rate, t)) {

@@ -65,6 +65,7 @@ class SensorSuite {
   msg::DatasetMetadata meta_;
   std::optional<msg::DatasetWriter> writer_;
   std::ofstream radar_truth_;
+  std::string truth_row_;  // reused buffer of one scan's truth rows
   long radar_k_ = 0, imu_k_ = 0, joint_k_ = 0, contact_k_ = 0;  // next sample index of each stream
   std::vector<char> bias_step_applied_;  // per scenario fault
   SensorCounts counts_;

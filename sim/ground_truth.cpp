@@ -1,5 +1,6 @@
 #include "sim/ground_truth.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <stdexcept>
 
@@ -20,7 +21,8 @@ std::ofstream openFile(const std::string& path, std::vector<char>& buffer, const
 
 }  // namespace
 
-GroundTruthWriter::GroundTruthWriter(const mjModel* model, const std::string& directory) : model_(model) {
+GroundTruthWriter::GroundTruthWriter(const mjModel* model, const std::string& directory, int feet_every)
+    : model_(model), feet_every_(std::max(1, feet_every)) {
   trunk_body_ = mj_name2id(model, mjOBJ_BODY, "trunk");
   for (int i = 0; i < 4; ++i) {
     const std::string n = kFeet[i];
@@ -63,6 +65,7 @@ void GroundTruthWriter::record(const mjData* d) {
   for (int k = 0; k < 3; ++k) number(twist_, local[3 + k], ',');
   number(twist_, local[0], ','), number(twist_, local[1], ','), number(twist_, local[2], '\n');
 
+  if (records_++ % feet_every_ != 0) return;
   std::array<std::array<double, 3>, 4> force{};
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
