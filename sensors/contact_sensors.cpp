@@ -1,5 +1,7 @@
 #include "sensors/contact_sensors.hpp"
 
+#include "sim/foot_contacts.hpp"
+
 #include <stdexcept>
 #include <string>
 
@@ -12,26 +14,12 @@ ContactSensors::ContactSensors(const mjModel* model, ContactSensorOptions option
   }
 }
 
-std::array<double, msg::kLegs> ContactSensors::normalForces(const mjModel* model, const mjData* data) const {
-  std::array<double, msg::kLegs> force{};
-  for (int i = 0; i < data->ncon; ++i) {
-    const mjContact& c = data->contact[i];
-    for (int f = 0; f < msg::kLegs; ++f) {
-      if (c.geom1 != foot_geom_[f] && c.geom2 != foot_geom_[f]) continue;
-      mjtNum local[6];
-      mj_contactForce(model, data, i, local);  // local[0]: the normal force, >= 0
-      force[f] += local[0];
-    }
-  }
-  return force;
-}
-
 msg::ContactState ContactSensors::sample(const mjModel* model, const mjData* data, double t) {
-  const auto force = normalForces(model, data);
+  const auto force = sim::footForces(model, data, foot_geom_);
   msg::ContactState s;
   s.t = t;
   for (int f = 0; f < msg::kLegs; ++f) {
-    state_[f] = state_[f] ? force[f] > options_.off_force : force[f] > options_.on_force;
+    state_[f] = state_[f] ? force[f].normal > options_.off_force : force[f].normal > options_.on_force;
     s.contact[f] = state_[f];
   }
   return s;

@@ -19,8 +19,6 @@ class ContactSensors {
  public:
   ContactSensors(const mjModel* model, ContactSensorOptions options);
   const ContactSensorOptions& options() const { return options_; }
-  // Normal force on each foot from the contacts and contact forces `data` holds (after mj_step).
-  std::array<double, msg::kLegs> normalForces(const mjModel* model, const mjData* data) const;
   msg::ContactState sample(const mjModel* model, const mjData* data, double t);
 
  private:

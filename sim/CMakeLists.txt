@@ -7,6 +7,7 @@ add_library(coral_sim
   terrain_probe.cpp
   gait_controller.cpp
   route_follower.cpp
+  foot_contacts.cpp
   ground_truth.cpp
   simulation.cpp
 )

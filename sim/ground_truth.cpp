@@ -1,5 +1,7 @@
 #include "sim/ground_truth.hpp"
 
+#include "sim/foot_contacts.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <stdexcept>
@@ -66,19 +68,7 @@ void GroundTruthWriter::record(const mjData* d) {
   number(twist_, local[0], ','), number(twist_, local[1], ','), number(twist_, local[2], '\n');
 
   if (records_++ % feet_every_ != 0) return;
-  std::array<std::array<double, 3>, 4> force{};
-  for (int i = 0; i < d->ncon; ++i) {
-    const mjContact& c = d->contact[i];
-    for (int f = 0; f < 4; ++f) {
-      if (c.geom1 != foot_geom_[f] && c.geom2 != foot_geom_[f]) continue;
-      mjtNum contact[6];
-      mj_contactForce(model_, d, i, contact);
-      // The contact frame's first row is the normal, pointing from geom1 to geom2; the force acts on geom2.
-      const double sign = c.geom2 == foot_geom_[f] ? 1.0 : -1.0;
-      for (int k = 0; k < 3; ++k)
-        force[f][k] += sign * (c.frame[k] * contact[0] + c.frame[3 + k] * contact[1] + c.frame[6 + k] * contact[2]);
-    }
-  }
+  const std::array<FootForce, 4> force = footForces(model_, d, foot_geom_);
   number(feet_, t, ',');
   for (int f = 0; f < 4; ++f) {
     mjtNum v6[6];
@@ -86,7 +76,7 @@ void GroundTruthWriter::record(const mjData* d) {
     const mjtNum* x = d->site_xpos + 3 * foot_site_[f];
     for (int k = 0; k < 3; ++k) number(feet_, x[k], ',');
     for (int k = 0; k < 3; ++k) number(feet_, v6[3 + k], ',');
-    for (int k = 0; k < 3; ++k) number(feet_, force[f][k], f == 3 && k == 2 ? '\n' : ',');
+    for (int k = 0; k < 3; ++k) number(feet_, force[f].world[k], f == 3 && k == 2 ? '\n' : ',');
   }
 }
 
