@@ -114,7 +114,7 @@ bool GaitController::footTouching(const mjData* data, const Leg& leg) const {
 // it `riser_behind_margin` (descending, the knee is behind and above the foot); a drop either side only
 // `edge_margin` (the foot's radius plus a little). Returns the shift (m) along `along`.
 double GaitController::clearSpot(const TerrainProbe& probe, Eigen::Vector2d xy, const Eigen::Vector2d& along,
-                                 double from_z) const {
+                                 double from_z, double prefer) const {
   constexpr double kSpacing = 0.02;  // m between terrain samples
   constexpr double kJump = 0.015;    // m between neighbouring samples: steeper than any ramp, so an edge
   constexpr int kHalf = 15;          // samples each side: the window covers shifts and margins
@@ -137,12 +137,15 @@ double GaitController::clearSpot(const TerrainProbe& probe, Eigen::Vector2d xy, 
     }
     return true;
   };
+  // The safe spot nearest the preferred shift: replanning keeps to the spot chosen before instead of
+  // flipping to the other side of an edge late in the swing.
   const int max_shift = kHalf - std::max(ahead, behind);
-  for (int step = 0; step <= max_shift; ++step) {
-    if (clear(kHalf + step)) return step * kSpacing;
-    if (step > 0 && clear(kHalf - step)) return -step * kSpacing;
+  double best = 0.0, best_distance = std::numeric_limits<double>::infinity();
+  for (int k = -max_shift; k <= max_shift; ++k) {
+    const double shift = k * kSpacing, distance = std::abs(shift - prefer) + 1e-6 * std::abs(shift);
+    if (distance < best_distance && clear(kHalf + k)) best = shift, best_distance = distance;
   }
-  return 0.0;
+  return best;
 }
 
 // Height of the swing bump: the least that keeps the foot `swing_clearance` over the terrain along its way
@@ -184,7 +187,8 @@ Eigen::Vector3d GaitController::planFoothold(const mjData* data, const Leg& leg,
   Eigen::Vector3d foothold = hip_td + v_cmd * (0.5 * stance_time) + options_.raibert_gain * (v - v_cmd);
   const double from_z = trunk.z() + 1.0;
   const Eigen::Vector2d along(std::cos(command.yaw), std::sin(command.yaw));
-  const double shift = clearSpot(probe, foothold.head<2>(), along, from_z);
+  const double prefer = leg.planned ? (leg.target - foothold).head<2>().dot(along) : 0.0;
+  const double shift = clearSpot(probe, foothold.head<2>(), along, from_z, prefer);
   foothold.head<2>() += along * shift;
   const double foot_radius = model_->geom_size[3 * leg.foot_geom];
   foothold.z() = probe.height(foothold.x(), foothold.y(), from_z, trunk.z() - 0.5) + foot_radius;
@@ -222,11 +226,17 @@ void GaitController::compute(const mjData* data, const GaitCommand& command, con
         leg.swing_start = t - (phase - options_.duty) * options_.period;
         leg.lift_off = Eigen::Vector3d(data->site_xpos + 3 * leg.foot_site);
         leg.touched = false;
+        leg.planned = false;
         leg.next_plan = t;
       }
-      if (scheduled_swing && !leg.touched && (t - leg.swing_start) > 0.7 * swing_time && footTouching(data, leg))
-        leg.touched = true;  // early touchdown: the ground came sooner than planned
-      leg.stance = !scheduled_swing || leg.touched;
+      const double in_swing = t - leg.swing_start;
+      // Touchdown: early when the ground comes sooner than planned; late when the swing's time is up with
+      // the foot still in the air (it then goes on reaching down for a while rather than being loaded in
+      // the air, which would yank the trunk and drop the foot wherever it falls).
+      const bool late = !scheduled_swing && leg.swing_cycle == cycle - 1 && in_swing < swing_time + options_.late_touchdown;
+      if ((scheduled_swing || late) && !leg.touched && in_swing > 0.7 * swing_time && footTouching(data, leg))
+        leg.touched = true;
+      leg.stance = leg.touched || !(scheduled_swing || late);
     }
     stance_count += leg.stance;
   }
@@ -293,6 +303,7 @@ void GaitController::compute(const mjData* data, const GaitCommand& command, con
       const double tau_s = std::clamp((t - leg.swing_start) / swing_time, 0.0, 1.0);
       if (t >= leg.next_plan && tau_s < 0.75) {
         leg.target = planFoothold(data, leg, command, (1.0 - tau_s) * swing_time, probe);
+        leg.planned = true;
         leg.lift = swingLift(probe, leg, p.z() + 1.0, m->geom_size[3 * leg.foot_geom]);
         leg.next_plan = t + options_.replan_period;  // footholds follow the trunk's velocity
       }
@@ -303,6 +314,10 @@ void GaitController::compute(const mjData* data, const GaitCommand& command, con
       const double rise = leg.target.z() - kTouchdownDepth - leg.lift_off.z();
       target_pos.z() = leg.lift_off.z() + rise * profile.height + leg.lift * profile.bump;
       target_vel.z() = (rise * profile.height_rate + leg.lift * profile.bump_rate) / swing_time;
+      if (t - leg.swing_start > swing_time) {  // late: reach further down
+        target_pos.z() -= options_.late_reach_speed * (t - leg.swing_start - swing_time);
+        target_vel.z() = -options_.late_reach_speed;
+      }
       const Eigen::Vector3d foot(data->site_xpos + 3 * leg.foot_site);
       Eigen::Vector3d foot_vel = Eigen::Vector3d::Zero();
       for (int row = 0; row < 3; ++row)

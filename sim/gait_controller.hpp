@@ -47,6 +47,8 @@ struct GaitOptions {
   // Swing-foot Cartesian PD (N/m, N s/m).
   double kp_swing = 2500.0, kd_swing = 40.0;
   double raibert_gain = 0.08;     // s, foothold shift per m/s of velocity error
+  double late_touchdown = 0.08;   // s a swing may run over its time while the foot finds the ground
+  double late_reach_speed = 0.5;  // m/s the foot then keeps descending at
   double replan_period = 0.04;    // s between foothold replans during a swing (about 4 per swing)
 };
 
@@ -76,7 +78,8 @@ class GaitController {
     Eigen::Vector3d target = Eigen::Vector3d::Zero();
     double lift = 0.0;              // m, height of the swing's bump over the straight path
     double swing_cycle = -1.0;      // gait cycle of the current (or last) swing
-    bool touched = false;           // touched down before the scheduled end of swing
+    bool touched = false;           // touched down (early, or late after the swing's time)
+    bool planned = false;           // this swing has a foothold (replans keep to its spot)
     double next_plan = 0.0;         // time of the next foothold replanning
   };
 
@@ -84,7 +87,8 @@ class GaitController {
   Eigen::Vector3d planFoothold(const mjData* data, const Leg& leg, const GaitCommand& command,
                                double time_to_touchdown, const TerrainProbe& probe) const;
   double swingLift(const TerrainProbe& probe, const Leg& leg, double from_z, double foot_radius) const;
-  double clearSpot(const TerrainProbe& probe, Eigen::Vector2d xy, const Eigen::Vector2d& along, double from_z) const;
+  double clearSpot(const TerrainProbe& probe, Eigen::Vector2d xy, const Eigen::Vector2d& along, double from_z,
+                   double prefer) const;
 
   const mjModel* model_;
   GaitOptions options_;
