@@ -45,7 +45,7 @@ struct GaitOptions {
   double kp_attitude = 250.0, kd_attitude = 25.0;
   double kd_velocity = 8.0, ki_velocity = 6.0;
   // Swing-foot Cartesian PD (N/m, N s/m).
-  double kp_swing = 2500.0, kd_swing = 40.0;
+  double kp_swing = 5000.0, kd_swing = 140.0;
   double raibert_gain = 0.08;     // s, foothold shift per m/s of velocity error
   double late_touchdown = 0.08;   // s a swing may run over its time while the foot finds the ground
   double late_reach_speed = 0.5;  // m/s the foot then keeps descending at

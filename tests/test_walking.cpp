@@ -39,16 +39,13 @@ TEST_P(Walking, CompletesWithoutFallingAndStopsAtTheEnd) {
   EXPECT_GT(s.mean_speed, 0.75);
   EXPECT_LT(s.mean_speed, 0.95);
   EXPECT_LT(s.lateral_max, 0.25);
-  // Only the feet touch the ground (the trunk, hips and thighs never do, or the run would have fallen);
-  // shanks may graze a step's nose for a few steps on stairs, nowhere else.
+  // Only the feet touch the ground: the trunk, hips and thighs never do (the run would have fallen), and
+  // neither do the shanks.
   const double shank_share = static_cast<double>(s.shank_contact_steps) / s.steps;
   std::cout << GetParam() << ": " << s.duration << " s, mean speed " << s.mean_speed << " m/s, speed rmse "
             << s.speed_rmse << " m/s, heading rmse " << s.heading_rmse * 180.0 / M_PI << " deg, lateral rmse "
             << s.lateral_rmse << " m, shank contact " << 100.0 * shank_share << " % of steps\n";
-  if (std::string(GetParam()) == "stairs")
-    EXPECT_LT(shank_share, 0.05);
-  else
-    EXPECT_EQ(s.shank_contact_steps, 0);
+  EXPECT_EQ(s.shank_contact_steps, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(ShortScenarios, Walking,
@@ -109,6 +106,8 @@ TEST(LongRun, MixedLoopOf300SecondsWithoutAFall) {
   EXPECT_TRUE(s.completed) << "reached " << s.progress << " of " << s.route_length << " m";
   EXPECT_GE(s.duration, 290.0);
   EXPECT_LT(s.end_distance, 0.5);
+  // Over 300 s a shank still grazes a step's nose now and then (0.05 % of the steps today).
+  EXPECT_LT(static_cast<double>(s.shank_contact_steps) / s.steps, 0.001);
   std::cout << "mixed_loop: " << s.duration << " s, " << s.distance_walked << " m, mean speed " << s.mean_speed
             << " m/s, shank contact " << 100.0 * s.shank_contact_steps / s.steps << " % of steps\n";
 }
