@@ -53,7 +53,7 @@ int runSim(const std::string& scenario_path, std::string out, std::optional<std:
     xml << world.mjcf();
   }
   coral::sim::Simulation simulation(world);
-  coral::sensors::SensorSuite sensors(world, {}, out, kRobotUrdf);
+  coral::sensors::SensorSuite sensors(world, coral::sensors::sensorOptions(scenario), out, kRobotUrdf);
   const bool show = !quiet && isatty(STDERR_FILENO);
   auto progress = [&](const coral::sim::Simulation& s) {
     if (!show) return;

@@ -31,6 +31,15 @@ bool due(long k, double rate, double t) { return t + 1e-9 >= static_cast<double>
 
 }  // namespace
 
+SensorOptions sensorOptions(const sim::Scenario& scenario) {
+  SensorOptions o;
+  const auto& offset = scenario.sensors.radar_mount_offset;
+  const auto& rpy = scenario.sensors.radar_mount_rpy;
+  o.radar.mount_offset = Eigen::Vector3d(offset[0], offset[1], offset[2]);
+  o.radar.mount_rpy = Eigen::Vector3d(rpy[0], rpy[1], rpy[2]);
+  return o;
+}
+
 SensorSuite::SensorSuite(sim::World& world, SensorOptions options, const std::string& directory,
                          const std::string& urdf_path)
     : world_(world),

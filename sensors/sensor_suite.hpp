@@ -30,6 +30,9 @@ struct SensorOptions {
   ContactSensorOptions contacts;
 };
 
+// The defaults, with what the scenario sets (the radar's mount).
+SensorOptions sensorOptions(const sim::Scenario& scenario);
+
 // Per-stream counts of what was recorded (for summaries and tests).
 struct SensorCounts {
   long radar_scans = 0, radar_points = 0, dynamic_points = 0, elevation_outliers = 0, empty_scans = 0;

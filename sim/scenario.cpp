@@ -347,7 +347,7 @@ class ScenarioParser {
     }
     // Top-level sections. A new section is one more name here and one more parse function below.
     r_.checkKeys(root, "scenario",
-                 {"name", "seed", "duration", "speed", "route", "surroundings", "ground", "actors", "faults"});
+                 {"name", "seed", "duration", "speed", "route", "surroundings", "ground", "actors", "sensors", "faults"});
     Scenario sc;
     sc.file = r_.filename();
     sc.name = r_.text(root, "name");
@@ -359,6 +359,7 @@ class ScenarioParser {
     if (findKey(root, "ground", &node)) parseGround(node, sc);
     if (findKey(root, "surroundings", &node)) parseSurroundings(node, sc);
     if (findKey(root, "actors", &node)) parseActors(node, sc);
+    if (findKey(root, "sensors", &node)) parseSensors(node, sc);
     if (findKey(root, "faults", &node)) parseFaults(node, sc);
     return sc;
   }
@@ -675,6 +676,19 @@ class ScenarioParser {
       v[k] = value;
     }
     return v;
+  }
+
+  void parseSensors(const YAML::Node& node, Scenario& sc) {
+    r_.checkKeys(node, "sensors", {"radar"});
+    YAML::Node radar;
+    if (!findKey(node, "radar", &radar)) return;
+    r_.checkKeys(radar, "radar", {"mount_offset", "mount_rpy"});
+    sc.sensors.radar_mount_offset = vector3(radar, "mount_offset");
+    sc.sensors.radar_mount_rpy = vector3(radar, "mount_rpy");
+    for (double& angle : sc.sensors.radar_mount_rpy) {
+      if (std::abs(angle) > 180.0) r_.fail(radar, "mount_rpy", "angles must lie in [-180, 180] degrees");
+      angle *= kDeg;
+    }
   }
 
   void parseFaults(const YAML::Node& node, Scenario& sc) {

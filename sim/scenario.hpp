@@ -74,6 +74,10 @@
 //           repeat number of extra passes after the first: 0 = once, N = N more, -1 = forever.
 //                  Passes alternate direction (ping-pong) unless loop: true, which restarts every pass
 //                  at the first point (a jump, like a stream of cars). After the last pass it stays put.
+//   sensors:                         (optional map) where the sensors sit; their noise figures are fixed
+//     radar: {mount_offset: [0, 0, 0], mount_rpy: [0, 0, 0]}
+//                                    the radar frame relative to the model's `radar` site (front of the
+//                                    trunk, looking forward): offset in m, roll/pitch/yaw in degrees
 //   faults:                          (optional list) stress on a time window, each a one-key map; every
 //                                    fault shows in the recorded dataset's metadata:
 //       - radar_dropout: {start, end}                the radar delivers empty scans
@@ -229,6 +233,12 @@ struct ActorSpec {
 };
 
 
+// --------------------------------------------------------------------------------------- sensors
+struct SensorSpec {
+  std::array<double, 3> radar_mount_offset{};  // m, in the radar site's frame
+  std::array<double, 3> radar_mount_rpy{};     // rad, roll, pitch, yaw
+};
+
 // ---------------------------------------------------------------------------------------- faults
 enum class FaultType { RadarDropout, RadarClutter, RadarOcclusion, ImuBiasStep, EncoderDropout, IcyGround };
 const char* toString(FaultType type);
@@ -257,6 +267,7 @@ struct Scenario {
   Surroundings surroundings;
   GroundSpec ground;
   std::vector<ActorSpec> actors;
+  SensorSpec sensors;
   std::vector<FaultSpec> faults;
 };
 

@@ -196,6 +196,19 @@ TEST(SensorSuite, RecordsADatasetTheReaderLoadsAtTheConfiguredRates) {
   fs::remove_all(dir);
 }
 
+TEST(SensorSuite, TheScenarioSetsTheRadarMountAndTheMetadataCarriesIt) {
+  const auto sc = scenario("sensors:\n  radar: {mount_offset: [0, 0, 0.1], mount_rpy: [0, -10, 90]}\n");
+  const fs::path dir = tempDir("mount");
+  sim::World world(sc, kRobot);
+  sensors::SensorSuite suite(world, sensors::sensorOptions(sc), dir.string(), kUrdf);
+  const msg::Extrinsic& t = suite.metadata().T_BR;
+  EXPECT_NEAR(t.translation.z(), 0.05 + 0.1, 1e-12);  // the site is 0.05 m over the trunk centre
+  const Eigen::Vector3d boresight = t.rotation * Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(boresight.y(), std::cos(10.0 * M_PI / 180.0), 1e-9);  // looking left, tilted 10 deg up
+  EXPECT_NEAR(boresight.z(), std::sin(10.0 * M_PI / 180.0), 1e-9);
+  fs::remove_all(dir);
+}
+
 TEST(SensorSuite, NeverChangesThePhysics) {
   const auto sc = scenario();
   std::vector<mjtNum> with, without;
