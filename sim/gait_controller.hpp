@@ -44,7 +44,8 @@ struct GaitOptions {
   double kp_height = 250.0, kd_height = 30.0;
   double kp_attitude = 250.0, kd_attitude = 25.0;
   double kd_velocity = 8.0, ki_velocity = 6.0;
-  // Swing-foot Cartesian PD (N/m, N s/m).
+  // Swing-foot Cartesian PD (N/m, N s/m), near critical damping for the leg's effective mass at the foot:
+  // an underdamped swing overshoots its foothold onto a stair's nose.
   double kp_swing = 5000.0, kd_swing = 140.0;
   double raibert_gain = 0.08;     // s, foothold shift per m/s of velocity error
   double late_touchdown = 0.08;   // s a swing may run over its time while the foot finds the ground
@@ -61,10 +62,6 @@ class GaitController {
   // Computes joint torques into ctrl (size nu) for the state in `data`, whose kinematics must be current
   // (call between mj_step1 and mj_step2). `probe` gives terrain heights for footholds.
   void compute(const mjData* data, const GaitCommand& command, const TerrainProbe& probe, mjtNum* ctrl);
-
-  bool inStance(int leg) const { return legs_[leg].stance; }
-  // True once every foot is down after a stop command (the robot stands still).
-  bool standing() const { return standing_; }
 
  private:
   struct Leg {

@@ -80,7 +80,6 @@ class Simulation {
 
   const World& world() const { return world_; }
   const RouteFollower& follower() const { return follower_; }
-  const StepStart& stepStart() const { return start_; }
   double time() const { return world_.data()->time; }
 
  private:
