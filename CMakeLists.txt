@@ -25,6 +25,7 @@ add_compile_definitions(CORAL_SOURCE_DIR="${CORAL_SOURCE_DIR}")
 add_subdirectory(messages)
 add_subdirectory(sim)
 add_subdirectory(sensors)
+add_subdirectory(estimator)
 add_subdirectory(apps)
 
 enable_testing()

@@ -1,0 +1,163 @@
+#include "estimator/radar_ego_velocity.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+namespace coral::estimator {
+
+RadarEgoVelocity::RadarEgoVelocity(RadarEgoVelocityOptions options, std::uint64_t seed)
+    : options_(options), state_(seed) {}
+
+// splitmix64: a deterministic stream for the minimal sets (the same scan gives the same estimate).
+std::size_t RadarEgoVelocity::draw(std::size_t n) {
+  std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return static_cast<std::size_t>((z ^ (z >> 31)) % n);
+}
+
+// RANSAC iterations to draw one all-inlier set of `sample_size` with the success probability.
+int RadarEgoVelocity::iterations(int sample_size) const {
+  const double good = std::pow(1.0 - options_.outlier_probability, sample_size);
+  return static_cast<int>(std::ceil(std::log(1.0 - options_.success_probability) / std::log(1.0 - good)));
+}
+
+// Least squares of d_i = -u_i . v on the points `use`; covariance sigma^2 (H^T H)^-1 with sigma^2 the
+// residual variance. Refuses ill-conditioned geometry.
+std::optional<EgoVelocity> RadarEgoVelocity::leastSquares(const std::vector<Point>& points, const std::vector<int>& use,
+                                                          std::string& reason) const {
+  const int n = static_cast<int>(use.size());
+  if (n < std::max(options_.min_inliers, 4)) {
+    reason = "too few inliers (" + std::to_string(n) + ")";
+    return std::nullopt;
+  }
+  Eigen::MatrixXd h(n, 3);
+  Eigen::VectorXd d(n);
+  for (int k = 0; k < n; ++k) {
+    h.row(k) = -points[use[k]].u.transpose();
+    d(k) = points[use[k]].doppler;
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(h, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const auto& s = svd.singularValues();
+  if (s(2) <= 0.0 || s(0) / s(2) > options_.max_condition_number) {
+    reason = "ill-conditioned geometry (condition number " + std::to_string(s(2) > 0.0 ? s(0) / s(2) : INFINITY) + ")";
+    return std::nullopt;
+  }
+  EgoVelocity e;
+  e.velocity = svd.solve(d);
+  const double sigma2 = (h * e.velocity - d).squaredNorm() / std::max(1, n - 3);
+  e.covariance = sigma2 * (h.transpose() * h).inverse();
+  for (const int i : use) e.inliers.push_back(points[i].index);
+  return e;
+}
+
+EgoVelocityResult RadarEgoVelocity::estimate(const msg::RadarScan& scan) {
+  std::vector<Point> points;
+  for (std::size_t i = 0; i < scan.points.size(); ++i) {
+    const msg::RadarPoint& p = scan.points[i];
+    const double r = p.position.norm();
+    if (!(r >= options_.min_range && r <= options_.max_range) || !std::isfinite(p.doppler)) continue;
+    if (std::abs(std::atan2(p.position.y(), p.position.x())) > options_.max_azimuth) continue;
+    if (std::abs(std::asin(p.position.z() / r)) > options_.max_elevation) continue;
+    if (p.intensity < options_.min_intensity) continue;
+    points.push_back({p.position / r, p.position, p.doppler, static_cast<int>(i)});
+  }
+  EgoVelocityResult result;
+  if (static_cast<int>(points.size()) < options_.min_points) {
+    result.reason = "too few points after gating (" + std::to_string(points.size()) + ")";
+    return result;
+  }
+  // Standstill: most Dopplers are near zero (reve's zero-velocity case); the estimate is v = 0.
+  std::vector<double> magnitudes;
+  for (const Point& p : points) magnitudes.push_back(std::abs(p.doppler));
+  std::nth_element(magnitudes.begin(), magnitudes.begin() + magnitudes.size() / 2, magnitudes.end());
+  if (magnitudes[magnitudes.size() / 2] < options_.zero_velocity_threshold) {
+    std::vector<int> still;
+    for (int k = 0; k < static_cast<int>(points.size()); ++k)
+      if (std::abs(points[k].doppler) < options_.inlier_threshold) still.push_back(k);
+    auto fit = leastSquares(points, still, result.reason);
+    if (fit) {
+      fit->velocity.setZero();
+      fit->zero_velocity = true;
+      result.estimate = fit;
+    }
+    return result;
+  }
+  return options_.ransac == EgoVelocityRansac::Single ? single(points) : decoupled(points);
+}
+
+EgoVelocityResult RadarEgoVelocity::single(const std::vector<Point>& points) {
+  const std::size_t n = points.size();
+  std::vector<int> best;
+  for (int it = 0; it < iterations(3); ++it) {
+    const std::size_t a = draw(n), b = draw(n), c = draw(n);
+    if (a == b || b == c || a == c) continue;
+    Eigen::Matrix3d h;
+    h << -points[a].u.transpose(), -points[b].u.transpose(), -points[c].u.transpose();
+    if (std::abs(h.determinant()) < 1e-6) continue;  // degenerate minimal set
+    const Eigen::Vector3d v = h.inverse() * Eigen::Vector3d(points[a].doppler, points[b].doppler, points[c].doppler);
+    std::vector<int> inliers;
+    for (int k = 0; k < static_cast<int>(n); ++k)
+      if (std::abs(points[k].doppler + points[k].u.dot(v)) < options_.inlier_threshold) inliers.push_back(k);
+    if (inliers.size() > best.size()) best = std::move(inliers);
+  }
+  EgoVelocityResult result;
+  result.estimate = leastSquares(points, best, result.reason);
+  return result;
+}
+
+EgoVelocityResult RadarEgoVelocity::decoupled(const std::vector<Point>& points) {
+  const std::size_t n = points.size();
+  EgoVelocityResult result;
+  // 1. xy plane: w_i = d_i r_i / r_xy,i = -(cos a_i v_x + sin a_i v_y); residuals scaled back to Doppler.
+  std::vector<double> w(n), ca(n), sa(n), scale(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double rxy = points[k].p.head<2>().norm(), r = points[k].p.norm();
+    ca[k] = points[k].p.x() / rxy, sa[k] = points[k].p.y() / rxy;
+    w[k] = points[k].doppler * r / rxy;
+    scale[k] = rxy / r;
+  }
+  auto planar = [&](const Eigen::Vector2d& v, std::size_t k) { return std::abs(w[k] + ca[k] * v.x() + sa[k] * v.y()) * scale[k]; };
+  std::vector<int> best;
+  for (int it = 0; it < iterations(2); ++it) {
+    const std::size_t a = draw(n), b = draw(n);
+    Eigen::Matrix2d h;
+    h << -ca[a], -sa[a], -ca[b], -sa[b];
+    if (a == b || std::abs(h.determinant()) < 1e-3) continue;
+    const Eigen::Vector2d v = h.inverse() * Eigen::Vector2d(w[a], w[b]);
+    std::vector<int> inliers;
+    for (std::size_t k = 0; k < n; ++k)
+      if (planar(v, k) < options_.inlier_threshold) inliers.push_back(static_cast<int>(k));
+    if (inliers.size() > best.size()) best = std::move(inliers);
+  }
+  if (static_cast<int>(best.size()) < options_.min_inliers) {
+    result.reason = "no consensus in the xy plane (" + std::to_string(best.size()) + " inliers)";
+    return result;
+  }
+  Eigen::MatrixXd h(best.size(), 2);
+  Eigen::VectorXd b(best.size());
+  for (std::size_t k = 0; k < best.size(); ++k) {
+    h.row(k) << -ca[best[k]], -sa[best[k]];
+    b(k) = w[best[k]];
+  }
+  const Eigen::Vector2d vxy = h.colPivHouseholderQr().solve(b);
+
+  // 2. z with (v_x, v_y) held: every inlier proposes v_z; keep the proposal most points agree with.
+  std::vector<int> kept;
+  for (const int k : best) {
+    const Point& q = points[k];
+    if (std::abs(q.p.z()) < 1e-3 * q.p.norm()) continue;  // on the horizon: says nothing about v_z
+    const double vz = -(q.doppler * q.p.norm() + q.p.x() * vxy.x() + q.p.y() * vxy.y()) / q.p.z();
+    const Eigen::Vector3d v(vxy.x(), vxy.y(), vz);
+    std::vector<int> inliers;
+    for (const int j : best)
+      if (std::abs(points[j].doppler + points[j].u.dot(v)) < options_.elevation_inlier_threshold) inliers.push_back(j);
+    if (inliers.size() > kept.size()) kept = std::move(inliers);
+  }
+  // 3. Least squares of the 3-D model on what remains.
+  result.estimate = leastSquares(points, kept, result.reason);
+  return result;
+}
+
+}  // namespace coral::estimator

@@ -1,0 +1,124 @@
+// Radar ego-velocity RANSACs on synthetic scans with a known velocity: both recover it among dynamic
+// points, a standstill is zero velocity, and degenerate scans give no estimate, with a reason.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "estimator/radar_ego_velocity.hpp"
+
+namespace {
+
+using namespace coral;
+using estimator::EgoVelocityRansac;
+using estimator::RadarEgoVelocity;
+using estimator::RadarEgoVelocityOptions;
+
+struct SceneOptions {
+  int points = 80;
+  double dynamic_share = 0.0;     // points on movers: Doppler off by 0.5-2 m/s
+  double elevation_outliers = 0.0;  // points reported at a wrong elevation (uniform over +-15 deg)
+  double doppler_noise = 0.03;    // m/s
+};
+
+// A scan of static points around the sensor moving at v (radar frame), with the errors asked for.
+msg::RadarScan scene(const Eigen::Vector3d& v, const SceneOptions& o, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> az(-1.0, 1.0), el(-0.25, 0.25), range(2.0, 12.0), unit(0.0, 1.0);
+  std::normal_distribution<double> noise(0.0, o.doppler_noise);
+  msg::RadarScan scan;
+  for (int i = 0; i < o.points; ++i) {
+    const double a = az(rng), e = el(rng), r = range(rng);
+    const Eigen::Vector3d u(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
+    msg::RadarPoint p;
+    p.doppler = -u.dot(v) + noise(rng);
+    if (unit(rng) < o.dynamic_share) p.doppler += (unit(rng) < 0.5 ? -1.0 : 1.0) * (0.5 + 1.5 * unit(rng));
+    double reported = e;
+    if (unit(rng) < o.elevation_outliers) reported = el(rng);
+    p.position = r * Eigen::Vector3d(std::cos(reported) * std::cos(a), std::cos(reported) * std::sin(a), std::sin(reported));
+    p.intensity = 20.0;
+    scan.points.push_back(p);
+  }
+  return scan;
+}
+
+RadarEgoVelocityOptions with(EgoVelocityRansac ransac) {
+  RadarEgoVelocityOptions o;
+  o.ransac = ransac;
+  return o;
+}
+
+TEST(RadarEgoVelocity, BothRansacsRecoverTheVelocityAmongThirtyPercentDynamicPoints) {
+  const Eigen::Vector3d v(0.85, -0.10, 0.05);
+  for (const auto ransac : {EgoVelocityRansac::Single, EgoVelocityRansac::Decoupled}) {
+    std::mt19937_64 rng(7);
+    RadarEgoVelocity estimator(with(ransac));
+    for (int trial = 0; trial < 20; ++trial) {
+      const auto result = estimator.estimate(scene(v, {.dynamic_share = 0.3}, rng));
+      ASSERT_TRUE(result.estimate) << result.reason;
+      // v_z is the weakly observed axis (elevations span only +-14 deg): sigma about 0.03 m/s here.
+      const Eigen::Vector3d error = (result.estimate->velocity - v).cwiseAbs();
+      EXPECT_LT(error.head<2>().maxCoeff(), 0.05) << result.estimate->velocity.transpose();
+      EXPECT_LT(error.z(), 0.12) << result.estimate->velocity.transpose();
+      // The covariance is honest: the error lies within 4 sigma on each axis.
+      for (int k = 0; k < 3; ++k)
+        EXPECT_LT(std::abs(result.estimate->velocity(k) - v(k)), 4.0 * std::sqrt(result.estimate->covariance(k, k)) + 0.01);
+    }
+  }
+}
+
+// A wrong elevation changes a point's Doppler only through the vertical velocity (and to second order the
+// forward one), so the comparison climbs like the robot on stairs: 0.85 m/s up a 29 degree flight.
+TEST(RadarEgoVelocity, DecoupledRansacHasAClearlySmallerVzErrorWithElevationOutliers) {
+  const Eigen::Vector3d v(0.74, 0.05, 0.41);
+  double error[2] = {0.0, 0.0};
+  const int trials = 100;
+  for (const auto ransac : {EgoVelocityRansac::Single, EgoVelocityRansac::Decoupled}) {
+    std::mt19937_64 rng(11);
+    RadarEgoVelocity estimator(with(ransac));
+    for (int trial = 0; trial < trials; ++trial) {
+      const auto result = estimator.estimate(scene(v, {.dynamic_share = 0.1, .elevation_outliers = 0.3}, rng));
+      ASSERT_TRUE(result.estimate) << result.reason;
+      error[ransac == EgoVelocityRansac::Decoupled] += std::pow(result.estimate->velocity.z() - v.z(), 2);
+    }
+  }
+  const double single = std::sqrt(error[0] / trials), decoupled = std::sqrt(error[1] / trials);
+  std::cout << "v_z RMSE with 30 % elevation outliers: single " << single << " m/s, decoupled " << decoupled << " m/s\n";
+  EXPECT_LT(decoupled, 0.7 * single);
+}
+
+TEST(RadarEgoVelocity, AStandstillIsZeroVelocity) {
+  std::mt19937_64 rng(3);
+  RadarEgoVelocity estimator;
+  const auto result = estimator.estimate(scene(Eigen::Vector3d::Zero(), {.doppler_noise = 0.01}, rng));
+  ASSERT_TRUE(result.estimate) << result.reason;
+  EXPECT_TRUE(result.estimate->zero_velocity);
+  EXPECT_EQ(result.estimate->velocity, Eigen::Vector3d::Zero());
+}
+
+TEST(RadarEgoVelocity, DegenerateScansGiveNoEstimateWithAReason) {
+  RadarEgoVelocity estimator;
+  // Too few points.
+  msg::RadarScan few;
+  for (int i = 0; i < 3; ++i) few.points.push_back({Eigen::Vector3d(3.0, 0.1 * i, 0.0), -0.8, 20.0});
+  auto r = estimator.estimate(few);
+  EXPECT_FALSE(r.estimate);
+  EXPECT_NE(r.reason.find("too few points"), std::string::npos) << r.reason;
+  // Every point in one direction: the velocity across it is unobservable.
+  msg::RadarScan line;
+  for (int i = 0; i < 30; ++i) line.points.push_back({Eigen::Vector3d(2.0 + 0.3 * i, 0.0, 0.0), -0.8, 20.0});
+  r = estimator.estimate(line);
+  EXPECT_FALSE(r.estimate);
+  EXPECT_FALSE(r.reason.empty());
+  // Points outside the gates (behind the radar, beyond range) are no points at all.
+  msg::RadarScan gated;
+  for (int i = 0; i < 30; ++i) gated.points.push_back({Eigen::Vector3d(-3.0, 0.1 * i, 0.0), 0.8, 20.0});
+  r = estimator.estimate(gated);
+  EXPECT_FALSE(r.estimate);
+  // An empty scan, and a NaN Doppler, neither crash nor estimate.
+  EXPECT_FALSE(estimator.estimate(msg::RadarScan{}).estimate);
+  msg::RadarScan nan = few;
+  for (auto& p : nan.points) p.doppler = std::nan("");
+  EXPECT_FALSE(estimator.estimate(nan).estimate);
+}
+
+}  // namespace
