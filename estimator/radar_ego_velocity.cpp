@@ -6,6 +6,14 @@
 
 namespace coral::estimator {
 
+EgoVelocity toBody(const EgoVelocity& radar, const Eigen::Matrix3d& R_BR, const Eigen::Vector3d& t_BR,
+                   const Eigen::Vector3d& omega_B) {
+  EgoVelocity body = radar;
+  body.velocity = R_BR * radar.velocity - omega_B.cross(t_BR);
+  body.covariance = R_BR * radar.covariance * R_BR.transpose();
+  return body;
+}
+
 RadarEgoVelocity::RadarEgoVelocity(RadarEgoVelocityOptions options, std::uint64_t seed)
     : options_(options), state_(seed) {}
 

@@ -62,6 +62,12 @@ struct EgoVelocityResult {
   std::string reason;
 };
 
+// The body's velocity from the radar's: the radar at t_BR (rotation R_BR) on a body turning at omega_B moves
+// at v_R = R_BR^T (v_B + omega_B x t_BR), so v_B = R_BR v_R - omega_B x t_BR; the covariance rotates with
+// it (the gyro's noise, ~1e-3 rad/s at a 0.56 m lever arm, is negligible beside the radar's).
+EgoVelocity toBody(const EgoVelocity& radar, const Eigen::Matrix3d& R_BR, const Eigen::Vector3d& t_BR,
+                   const Eigen::Vector3d& omega_B);
+
 class RadarEgoVelocity {
  public:
   explicit RadarEgoVelocity(RadarEgoVelocityOptions options = {}, std::uint64_t seed = 1);

@@ -86,6 +86,19 @@ TEST(RadarEgoVelocity, DecoupledRansacHasAClearlySmallerVzErrorWithElevationOutl
   EXPECT_LT(decoupled, 0.7 * single);
 }
 
+TEST(RadarEgoVelocity, BodyVelocityFromTheRadarsThroughTheExtrinsicAndTheGyro) {
+  // Radar 0.56 m ahead and 0.05 m up, yawed 90 deg to look left; the body moves and turns.
+  const Eigen::Matrix3d R_BR = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d t_BR(0.56, 0.0, 0.05), v_B(0.8, 0.1, -0.05), omega_B(0.1, -0.2, 0.6);
+  estimator::EgoVelocity radar;
+  radar.velocity = R_BR.transpose() * (v_B + omega_B.cross(t_BR));  // the radar's own velocity, its frame
+  radar.covariance = Eigen::Vector3d(1e-4, 4e-4, 9e-4).asDiagonal();
+  const auto body = estimator::toBody(radar, R_BR, t_BR, omega_B);
+  EXPECT_LT((body.velocity - v_B).norm(), 1e-12);
+  EXPECT_NEAR(body.covariance(0, 0), 4e-4, 1e-15);  // the radar's y axis is the body's x axis
+  EXPECT_NEAR(body.covariance(1, 1), 1e-4, 1e-15);
+}
+
 TEST(RadarEgoVelocity, AStandstillIsZeroVelocity) {
   std::mt19937_64 rng(3);
   RadarEgoVelocity estimator;
