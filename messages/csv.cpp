@@ -15,22 +15,26 @@ namespace {
 std::string quoted(std::string_view text) {
   std::string out = "'";
   const std::size_t n = std::min<std::size_t>(text.size(), 40);
-  for (std::size_t i = 0; i < n; ++i) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c < 0x20 || c == 0x7f) {
-      static const char* hex = "0123456789abcdef";
-      out += "\\x";
-      out += hex[c >> 4];
-      out += hex[c & 15];
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
+  appendEscaped(out, text.substr(0, n));
   if (text.size() > n) out += "...";
   return out + "'";
 }
 
 }  // namespace
+
+void appendEscaped(std::string& out, std::string_view text) {
+  static const char* hex = "0123456789abcdef";
+  for (const char c : text) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      out += "\\x";
+      out += hex[u >> 4];
+      out += hex[u & 15];
+    } else {
+      out += c;
+    }
+  }
+}
 
 void appendNumber(std::string& out, double value) {
   char text[64];

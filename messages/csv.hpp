@@ -12,6 +12,8 @@
 namespace coral::msg {
 
 // Appends the shortest text that reads back as exactly `value` (std::to_chars), e.g. "0.1", "-0", "1e-300".
+// Appends text with control characters written as \xNN, so a message stays on one line.
+void appendEscaped(std::string& out, std::string_view text);
 void appendNumber(std::string& out, double value);
 void appendNumber(std::string& out, std::uint64_t value);
 

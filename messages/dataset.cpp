@@ -567,17 +567,7 @@ DatasetError::DatasetError(std::string file, int line, std::string field, const 
         what += message;
         // One line, whatever the file held (yaml-cpp quotes offending characters in its messages).
         std::string clean;
-        for (const char c : what) {
-          const unsigned char u = static_cast<unsigned char>(c);
-          if (u < 0x20 || u == 0x7f) {
-            static const char* hex = "0123456789abcdef";
-            clean += "\\x";
-            clean += hex[u >> 4];
-            clean += hex[u & 15];
-          } else {
-            clean += c;
-          }
-        }
+        appendEscaped(clean, what);
         return clean;
       }()),
       file_(std::move(file)),
