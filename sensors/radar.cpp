@@ -1078,47 +1078,42 @@ msg::RadarScan Radar::scan(const mjData* d, double t, RadarTruth* truth) {
   }
   const int detections = static_cast<int>(points.size());
 
-  // 6. Spurious points.
+  // 6. Spurious points: drawn by the caller (each source from its own stream), reported like detections.
+  auto spurious = [&](RadarPointSource source, double range, double az, double el, double doppler,
+                      double true_radial_velocity, double snr) {
+    Point p;
+    p.truth.source = source;
+    p.truth.range = range;
+    p.truth.azimuth = az;
+    p.truth.elevation = el;
+    p.truth.radial_velocity = true_radial_velocity;
+    p.truth.mean_snr_db = snr;
+    p.point.position = place(reportRange(range), reportAzimuth(az), el);
+    p.point.doppler = reportDoppler(doppler);
+    p.point.intensity = snr;
+    return p;
+  };
   {
     const int n = rng_clutter_.poisson(o.clutter_per_frame * clutter_multiplier_);
     for (int k = 0; k < n; ++k) {
-      Point p;
       const double range = rng_clutter_.uniform(o.clutter_min_range, o.clutter_max_range);
       const double az = rng_clutter_.uniform(-A, A);
       const double el = rng_clutter_.uniform(-E, E);
       const double dop = rng_clutter_.gaussian(o.clutter_doppler_stddev);
       const double snr = o.cfar_threshold_db + rng_clutter_.uniform(0.0, 20.0);
-      p.truth.source = RadarPointSource::Clutter;
-      p.truth.range = range;
-      p.truth.azimuth = az;
-      p.truth.elevation = el;
-      p.truth.radial_velocity = dop;
-      p.truth.mean_snr_db = snr;
-      p.point.position = place(reportRange(range), reportAzimuth(az), el);
-      p.point.doppler = reportDoppler(dop);
-      p.point.intensity = snr;
-      points.push_back(p);
+      points.push_back(spurious(RadarPointSource::Clutter, range, az, el, dop, dop, snr));
     }
   }
   {
     const int n = rng_false_alarm_.poisson(o.false_alarms_per_frame * clutter_multiplier_);
     for (int k = 0; k < n; ++k) {
-      Point p;
       const double range = rng_false_alarm_.uniform(o.min_range, o.max_range);
       const double az = rng_false_alarm_.uniform(-A, A);
       const double el = rng_false_alarm_.uniform(-E, E);
       const double dop = rng_false_alarm_.uniform(-v_max, v_max);
       const double snr = o.cfar_threshold_db + 3.0 * rng_false_alarm_.exponential();
-      p.truth.source = RadarPointSource::FalseAlarm;
-      p.truth.range = range;
-      p.truth.azimuth = az;
-      p.truth.elevation = el;
-      p.truth.radial_velocity = std::numeric_limits<double>::quiet_NaN();
-      p.truth.mean_snr_db = snr;
-      p.point.position = place(reportRange(range), reportAzimuth(az), el);
-      p.point.doppler = reportDoppler(dop);
-      p.point.intensity = snr;
-      points.push_back(p);
+      points.push_back(spurious(RadarPointSource::FalseAlarm, range, az, el, dop,
+                                std::numeric_limits<double>::quiet_NaN(), snr));
     }
   }
   const int before_cap = static_cast<int>(points.size());
