@@ -1,2 +1,8 @@
-add_executable(coral coral_main.cpp)
+# coral: one file per subcommand (command_<name>.cpp), registered in coral_main.cpp.
+add_executable(coral
+  coral_main.cpp
+  command.cpp
+  command_sim.cpp
+)
+target_include_directories(coral PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(coral PRIVATE coral_sensors coral_sim CLI11::CLI11)

@@ -1,0 +1,32 @@
+#pragma once
+// One `coral` subcommand per file (command_<name>.cpp). Each adds itself to the CLI11 app and returns what
+// runs it once the arguments are parsed, so a new subcommand is a new file and one line in coral_main.cpp.
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <string>
+
+namespace coral::app {
+
+inline constexpr int kExitFailed = 1;    // the job ran but failed (the robot fell, an estimator diverged)
+inline constexpr int kExitBadInput = 2;  // bad scenario, dataset, arguments or unwritable output
+
+struct Command {
+  CLI::App* cli = nullptr;
+  std::function<int()> run;  // returns the exit status; throws std::exception on bad input
+};
+
+// Where the robot model lives, baked in at build time so `coral` works from any directory.
+inline const std::string kRobotModel = std::string(CORAL_SOURCE_DIR) + "/models/spot_like.xml";
+inline const std::string kRobotUrdf = std::string(CORAL_SOURCE_DIR) + "/models/spot_like.urdf";
+
+// Refuses to write into a folder that already holds results (unless force): nothing already written is lost.
+void prepareOutput(const std::filesystem::path& out, bool force);
+
+// runs/<name>-<date>-<time>: a fresh folder per run, so running the same command twice keeps both results.
+std::string defaultOutput(const std::string& name);
+
+Command addSimCommand(CLI::App& app);
+
+}  // namespace coral::app
