@@ -1,6 +1,9 @@
 # estimator: sees only messages/ and the robot's URDF, never sim/ or sensors/ (as on a real robot).
 add_library(coral_estimator
+  gyro_preintegration.cpp
+  leg_velocity_preintegration.cpp
   radar_ego_velocity.cpp
+  sliding_window_odometry.cpp
 )
 target_include_directories(coral_estimator PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(coral_estimator PUBLIC coral_messages Eigen3::Eigen)
+target_link_libraries(coral_estimator PUBLIC coral_messages Eigen3::Eigen Ceres::ceres)
