@@ -27,6 +27,7 @@ add_subdirectory(messages)
 add_subdirectory(sim)
 add_subdirectory(sensors)
 add_subdirectory(estimator)
+add_subdirectory(experiments)
 add_subdirectory(apps)
 
 enable_testing()

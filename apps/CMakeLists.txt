@@ -5,4 +5,4 @@ add_executable(coral
   command_sim.cpp
 )
 target_include_directories(coral PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(coral PRIVATE coral_sensors coral_sim CLI11::CLI11)
+target_link_libraries(coral PRIVATE coral_experiments CLI11::CLI11)

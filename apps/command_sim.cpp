@@ -3,14 +3,12 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <optional>
 
 #include "apps/command.hpp"
-#include "sensors/sensor_suite.hpp"
+#include "experiments/record_run.hpp"
+#include "sim/route.hpp"
 #include "sim/scenario.hpp"
-#include "sim/simulation.hpp"
-#include "sim/world.hpp"
 
 namespace fs = std::filesystem;
 
@@ -24,47 +22,18 @@ int runSim(const std::string& scenario_path, std::string out, std::optional<std:
   if (seed) scenario.seed = *seed;
   if (duration) scenario.duration = *duration;
   prepareOutput(out, force);
-  coral::sim::World world(scenario, kRobotModel);
-  {
-    std::ofstream xml(fs::path(out) / "world.xml");
-    xml << world.mjcf();
-  }
-  coral::sim::Simulation simulation(world);
-  coral::sensors::SensorSuite sensors(world, coral::sensors::sensorOptions(scenario), out, kRobotUrdf);
   const bool show = !quiet && isatty(STDERR_FILENO);
+  const double total = coral::sim::Route(scenario).length();
   auto progress = [&](const coral::sim::Simulation& s) {
     if (!show) return;
-    const double total = world.route().length();
     std::fprintf(stderr, "\r%s  t %6.1f s  route %6.1f / %.1f m (%3.0f%%)", scenario.name.c_str(), s.time(),
                  s.follower().progress(), total, 100.0 * s.follower().progress() / std::max(total, 1e-9));
     std::fflush(stderr);
   };
-  const coral::sim::RunSummary summary =
-      simulation.run(scenario.duration, out, progress,
-                     [&](mjData* d, const coral::sim::StepStart& start) { sensors.observe(d, start); });
-  sensors.flush();
+  const coral::experiments::RecordedRun run = coral::experiments::recordRun(scenario, out, progress);
   if (show) std::fprintf(stderr, "\n");
-  coral::sim::writeSummary(summary, (fs::path(out) / "summary.json").string());
-  const coral::sensors::SensorCounts& c = sensors.counts();
-  std::vector<int> per_scan = c.points_per_scan;
-  std::sort(per_scan.begin(), per_scan.end());
-  if (!per_scan.empty())
-    std::printf("radar: %ld scans, points per scan min %d / median %d / max %d, %.1f %% dynamic, %.1f %% elevation outliers\n",
-                c.radar_scans, per_scan.front(), per_scan[per_scan.size() / 2], per_scan.back(),
-                100.0 * c.dynamic_points / std::max(1L, c.radar_points),
-                100.0 * c.elevation_outliers / std::max(1L, c.radar_points));
-
-  std::printf("%s (seed %llu): %.1f s simulated, %.1f of %.1f m, %.2f m/s mean, elevation gain %.2f m\n",
-              scenario.name.c_str(), static_cast<unsigned long long>(summary.seed), summary.duration, summary.progress,
-              summary.route_length, summary.mean_speed, summary.elevation_gain);
-  if (summary.fall) {
-    std::printf("FELL at t = %.2f s, s = %.2f m (%.2f, %.2f, %.2f): %s\n", summary.fall->time, summary.fall->s,
-                summary.fall->position.x(), summary.fall->position.y(), summary.fall->position.z(),
-                summary.fall->reason.c_str());
-    return kExitFailed;
-  }
-  if (!summary.completed)
-    std::printf("time limit reached before the end of the route (%.2f m short)\n", summary.route_length - summary.progress);
+  std::fputs(coral::experiments::describe(scenario, run).c_str(), stdout);
+  if (run.summary.fall) return kExitFailed;
   std::printf("wrote %s\n", out.c_str());
   return 0;
 }

@@ -1,0 +1,7 @@
+# experiments: the testbed's jobs end to end (scenario -> sim -> sensors -> estimators -> scores -> reports):
+# what `coral sim`, `coral run` and `coral ablate` do, as a library the tests can drive.
+add_library(coral_experiments
+  record_run.cpp
+)
+target_include_directories(coral_experiments PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(coral_experiments PUBLIC coral_sensors coral_sim)

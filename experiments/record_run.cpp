@@ -1,0 +1,68 @@
+#include "experiments/record_run.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "sim/world.hpp"
+
+namespace fs = std::filesystem;
+
+namespace coral::experiments {
+
+namespace {
+const std::string kRobotModel = std::string(CORAL_SOURCE_DIR) + "/models/spot_like.xml";
+const std::string kRobotUrdf = std::string(CORAL_SOURCE_DIR) + "/models/spot_like.urdf";
+}  // namespace
+
+RecordedRun recordRun(const sim::Scenario& scenario, const std::string& out,
+                      const std::function<void(const sim::Simulation&)>& progress) {
+  sim::World world(scenario, kRobotModel);
+  {
+    std::ofstream xml(fs::path(out) / "world.xml");
+    xml << world.mjcf();
+  }
+  sim::Simulation simulation(world);
+  sensors::SensorSuite sensors(world, sensors::sensorOptions(scenario), out, kRobotUrdf);
+  RecordedRun run;
+  run.summary = simulation.run(scenario.duration, out, progress,
+                               [&](mjData* d, const sim::StepStart& start) { sensors.observe(d, start); });
+  sensors.flush();
+  sim::writeSummary(run.summary, (fs::path(out) / "summary.json").string());
+  run.counts = sensors.counts();
+  return run;
+}
+
+std::string describe(const sim::Scenario& scenario, const RecordedRun& run) {
+  char line[512];
+  std::string text;
+  const sensors::SensorCounts& c = run.counts;
+  std::vector<int> per_scan = c.points_per_scan;
+  std::sort(per_scan.begin(), per_scan.end());
+  if (!per_scan.empty()) {
+    std::snprintf(line, sizeof(line),
+                  "radar: %ld scans, points per scan min %d / median %d / max %d, %.1f %% dynamic, %.1f %% elevation outliers\n",
+                  c.radar_scans, per_scan.front(), per_scan[per_scan.size() / 2], per_scan.back(),
+                  100.0 * c.dynamic_points / std::max(1L, c.radar_points),
+                  100.0 * c.elevation_outliers / std::max(1L, c.radar_points));
+    text += line;
+  }
+  const sim::RunSummary& s = run.summary;
+  std::snprintf(line, sizeof(line), "%s (seed %llu): %.1f s simulated, %.1f of %.1f m, %.2f m/s mean, elevation gain %.2f m\n",
+                scenario.name.c_str(), static_cast<unsigned long long>(s.seed), s.duration, s.progress, s.route_length,
+                s.mean_speed, s.elevation_gain);
+  text += line;
+  if (s.fall) {
+    std::snprintf(line, sizeof(line), "FELL at t = %.2f s, s = %.2f m (%.2f, %.2f, %.2f): %s\n", s.fall->time, s.fall->s,
+                  s.fall->position.x(), s.fall->position.y(), s.fall->position.z(), s.fall->reason.c_str());
+    text += line;
+  } else if (!s.completed) {
+    std::snprintf(line, sizeof(line), "time limit reached before the end of the route (%.2f m short)\n",
+                  s.route_length - s.progress);
+    text += line;
+  }
+  return text;
+}
+
+}  // namespace coral::experiments
