@@ -17,6 +17,7 @@ find_package(CLI11 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(nlohmann_json REQUIRED)  # eval: metrics as JSON
 
 # Where the robot model and scenarios live, baked in so `coral` works from any directory.
 set(CORAL_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -26,6 +27,7 @@ add_subdirectory(messages)
 add_subdirectory(sim)
 add_subdirectory(sensors)
 add_subdirectory(estimator)
+add_subdirectory(eval)
 add_subdirectory(apps)
 
 enable_testing()

@@ -17,6 +17,7 @@ packages=(
   libgtest-dev libgmock-dev         # tests (CTest + GoogleTest)
   libbenchmark-dev                  # benchmarks (Google Benchmark)
   libosmesa6-dev ffmpeg             # off-screen rendering and video encoding
+  nlohmann-json3-dev                # eval: metrics written as JSON (escaping, NaN as null)
 )
 
 missing=()

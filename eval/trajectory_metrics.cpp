@@ -1,0 +1,58 @@
+#include "eval/trajectory_metrics.hpp"
+
+#include <cstdio>
+#include <string>
+
+#include "eval/eval_error.hpp"
+
+namespace coral::eval {
+namespace {
+
+template <typename... Args>
+std::string format(const char* fmt, Args... args) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof(buffer), fmt, args...);
+  return buffer;
+}
+
+}  // namespace
+
+TrajectoryMetrics scoreTrajectory(const std::vector<msg::PoseStamped>& est, const std::vector<msg::PoseStamped>& gt,
+                                  const TrajectoryMetricsOptions& options) {
+  if (est.empty()) throw EvalError("the estimate has no poses");
+  if (gt.empty()) throw EvalError("the ground truth has no poses");
+  const double dt = options.association.max_dt;
+  if (est.back().t < gt.front().t - dt || est.front().t > gt.back().t + dt)
+    throw EvalError(format("no overlap in time: the estimate spans %.3f..%.3f s, the ground truth %.3f..%.3f s",
+                           est.front().t, est.back().t, gt.front().t, gt.back().t));
+  AssociatedTrajectory pairs = associate(est, gt, options.association);
+  if (pairs.est.size() < options.min_associated_poses)
+    throw EvalError("too few associated poses: " + std::to_string(pairs.est.size()) + " of " +
+                    std::to_string(est.size()) + " estimate poses have a ground-truth stamp within " +
+                    format("%g s", dt) + " (at least " + std::to_string(options.min_associated_poses) +
+                    " needed)");
+
+  TrajectoryMetrics m;
+  m.alignment = options.alignment;
+  m.estimate_poses = est.size();
+  m.associated_poses = pairs.est.size();
+  m.dropped_poses = pairs.dropped;
+  // The toolbox takes L from the raw ground truth's length; over the associated span only, so a ground
+  // truth that runs longer than the estimate does not stretch the sub-trajectories.
+  for (std::size_t k = pairs.gt_index.front() + 1; k <= pairs.gt_index.back(); ++k)
+    m.path_length += (gt[k].position - gt[k - 1].position).norm();
+  if (!(m.path_length > 0.0))
+    throw EvalError(format("the ground truth does not move over %.3f..%.3f s (zero path length): relative errors "
+                           "need a path",
+                           pairs.gt.front().t, pairs.gt.back().t));
+
+  m.transform = alignTrajectory(pairs.est, pairs.gt, options.alignment);
+  std::vector<msg::PoseStamped> aligned;
+  aligned.reserve(pairs.est.size());
+  for (const msg::PoseStamped& p : pairs.est) aligned.push_back(m.transform.apply(p));
+  m.ate = absoluteErrors(aligned, pairs.gt);
+  m.rte = relativeErrors(pairs.est, pairs.gt, m.path_length, m.transform.scale, options.relative);
+  return m;
+}
+
+}  // namespace coral::eval
