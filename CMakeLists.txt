@@ -18,6 +18,7 @@ find_package(urdfdom REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(nlohmann_json REQUIRED)  # eval: metrics as JSON
 
 # Where the robot model and scenarios live, baked in so `coral` works from any directory.
 set(CORAL_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -27,6 +28,7 @@ add_subdirectory(messages)
 add_subdirectory(sim)
 add_subdirectory(sensors)
 add_subdirectory(estimator)
+add_subdirectory(eval)
 add_subdirectory(experiments)
 add_subdirectory(apps)
 
