@@ -1,6 +1,11 @@
 # estimator: sees only messages/ and the robot's URDF, never sim/ or sensors/ (as on a real robot).
 add_library(coral_estimator
   radar_ego_velocity.cpp
+  leg_kinematics.cpp
+  leg_velocity.cpp
 )
 target_include_directories(coral_estimator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(coral_estimator PUBLIC coral_messages Eigen3::Eigen)
+# Leg kinematics read the robot's URDF through urdfdom (estimator/leg_kinematics).
+target_link_libraries(coral_estimator PRIVATE ${urdfdom_LIBRARIES})
+target_include_directories(coral_estimator PRIVATE ${urdfdom_INCLUDE_DIRS})
