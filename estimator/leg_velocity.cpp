@@ -48,8 +48,9 @@ const msg::ContactState* contactAt(const std::vector<msg::ContactState>& contact
 LegVelocity::LegVelocity(LegKinematics kinematics, LegVelocityOptions options)
     : kinematics_(std::move(kinematics)), options_(options) {
   // The model term keeps every foot's covariance invertible.
-  if (!(options_.foot_velocity_std > 0.0) || !(options_.joint_velocity_std >= 0.0) || !(options_.gyro_std >= 0.0))
-    throw std::invalid_argument("leg velocity: foot_velocity_std must be > 0 and the noise figures >= 0");
+  if (!(options_.foot_velocity_std_horizontal > 0.0) || !(options_.foot_velocity_std_vertical > 0.0) ||
+      !(options_.joint_velocity_std >= 0.0) || !(options_.gyro_std >= 0.0))
+    throw std::invalid_argument("leg velocity: foot_velocity_std figures must be > 0 and the noise figures >= 0");
 }
 
 LegVelocityResult LegVelocity::estimate(const msg::JointState& joints, const msg::ContactState& contact,
@@ -67,7 +68,8 @@ LegVelocityResult LegVelocity::estimate(const msg::JointState& joints, const msg
   const bool rolling = options_.contact == ContactModel::Rolling;
   const double qd_var = options_.joint_velocity_std * options_.joint_velocity_std;
   const double gyro_var = options_.gyro_std * options_.gyro_std;
-  const double foot_var = options_.foot_velocity_std * options_.foot_velocity_std;
+  const double h = options_.foot_velocity_std_horizontal, v = options_.foot_velocity_std_vertical;
+  const Eigen::Matrix3d model_cov = h * h * Eigen::Matrix3d::Identity() + (v * v - h * h) * n_B * n_B.transpose();
 
   Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
   Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
@@ -100,7 +102,7 @@ LegVelocityResult LegVelocity::estimate(const msg::JointState& joints, const msg
     }
     const Eigen::Matrix3d S_lever = skew(lever);
     const Eigen::Matrix3d cov = qd_var * d_qdot * d_qdot.transpose() + gyro_var * S_lever * S_lever.transpose() +
-                                foot_var * Eigen::Matrix3d::Identity();
+                                model_cov;
     out.used = true;
     out.v_B = v_B;
     out.covariance = cov;

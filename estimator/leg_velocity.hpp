@@ -24,7 +24,8 @@
 // Covariance of one foot's v_B, to first order:
 //   d v_B / d qdot  = -(J_p + r [n_B]x J_w)       with the encoders' rate noise (white + quantisation),
 //   d v_B / d omega = [p_B - r n_B]x              with the gyro's white noise,
-//   plus foot_velocity_std^2 I: what the contact model leaves out (touchdown impacts, creep, slip).
+//   plus the model term s_h^2 (I - n n^T) + s_v^2 n n^T: what the contact model leaves out (touchdown
+//   impacts, the ground's give, creep, slip), larger along the up direction n where touchdowns act.
 // The joint-angle noise is left out: it enters as sigma_q (|omega| |p_B| + |qdot| |dJ/dq|) ~ 1.5e-4 rad x
 // ~3 m = 5e-4 m/s, under 1 % of the rate noise's variance at the testbed's figures.
 // Fusion: inverse-covariance weighting of the stance feet, v = (sum S_i^-1)^-1 sum S_i^-1 v_i (the feet's
@@ -53,15 +54,18 @@ struct LegVelocityOptions {
   // rad/s std of one gyro sample: noise density 8.73e-5 rad/s/sqrt(Hz) (sensors.imu.gyro_noise_density,
   // a 3DM-GX5-25 class unit) times sqrt(100 Hz) (rates.imu).
   double gyro_std = 8.73e-4;
-  // m/s std per axis of the foot centre's motion that the contact model does not explain. 0.05 m/s:
-  // the RMS per-foot error of the rolling model against ground truth on the testbed's recorded
-  // flat_loop and stairs runs (coral frontends; README "Estimator front-ends"), rounded up.
-  double foot_velocity_std = 0.05;
+  // m/s std of the foot centre's motion that the contact model does not explain (touchdown impacts and
+  // the ground's give, creep, slip), across the ground (horizontal) and along the up direction: the
+  // per-foot RMS error of the rolling model against ground truth on the six recorded short scenarios
+  // (coral frontends, "per foot" rows: x 0.024-0.087, y 0.007-0.026, z 0.124-0.169 m/s; README
+  // "Estimator front-ends"). The vertical share is the touchdown transient of the first ~40 ms of stance.
+  double foot_velocity_std_horizontal = 0.04;
+  double foot_velocity_std_vertical = 0.15;
 };
 
 // The options with the noise figures of a dataset's metadata (sensors.joints.velocity_noise,
 // sensors.joints.velocity_resolution, sensors.imu.gyro_noise_density, rates.imu) and the given model;
-// foot_velocity_std keeps its default. A missing key is an error: msg::DatasetError naming
+// the foot_velocity_std figures keep their defaults. A missing key is an error: msg::DatasetError naming
 // `metadata_path` and the key.
 LegVelocityOptions legVelocityOptions(const msg::DatasetMetadata& meta, const std::string& metadata_path,
                                       ContactModel contact);
@@ -91,7 +95,7 @@ struct LegVelocityResult {
 
 class LegVelocity {
  public:
-  // Throws std::invalid_argument unless foot_velocity_std > 0 and the other figures >= 0.
+  // Throws std::invalid_argument unless the foot_velocity_std figures are > 0 and the others >= 0.
   LegVelocity(LegKinematics kinematics, LegVelocityOptions options = {});
 
   // One joint sample with its contact state; omega_B the body's angular rate (rad/s, body frame, gyro

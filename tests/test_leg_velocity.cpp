@@ -142,7 +142,9 @@ TEST(LegVelocity, FusesByInverseCovarianceAndSaysWhyThereIsNoEstimate) {
   EXPECT_LT((all.estimate->covariance - info.inverse()).norm(), 1e-15);
   // The fused covariance is smaller than any one foot's, and each foot's holds at least the model term.
   EXPECT_LT(all.estimate->covariance.trace(), all.feet[0].covariance.trace());
-  EXPECT_GE(all.feet[0].covariance.eigenvalues().real().minCoeff(), std::pow(lv.options().foot_velocity_std, 2) - 1e-15);
+  EXPECT_GE(all.feet[0].covariance.eigenvalues().real().minCoeff(),
+            std::pow(lv.options().foot_velocity_std_horizontal, 2) - 1e-15);
+  EXPECT_GE(up.dot(all.feet[0].covariance * up), std::pow(lv.options().foot_velocity_std_vertical, 2) - 1e-15);
 
   // A dropped encoder takes its leg out; the others carry on.
   msg::JointState dropped = joints;
