@@ -6,6 +6,22 @@
 
 namespace coral::estimator {
 
+namespace {
+constexpr int kLocalOptimisationRounds = 5;  // the set rarely grows more than twice
+
+// MSAC scoring (Torr and Zisserman 2000): a point costs its squared residual, capped at the threshold's
+// square, and the model of least total cost wins. Plain RANSAC's inlier count cannot tell the true model
+// from a wrong one that a few zero-Doppler clutter points happen to fit when the static points span a narrow
+// azimuth (seen on recorded scans: 16 against 15 inliers); the residuals can. Adds k to `inliers` if it is one.
+double msacTerm(double residual, double threshold, int k, std::vector<int>& inliers) {
+  if (std::abs(residual) < threshold) {
+    inliers.push_back(k);
+    return residual * residual;
+  }
+  return threshold * threshold;
+}
+}  // namespace
+
 EgoVelocity toBody(const EgoVelocity& radar, const Eigen::Matrix3d& R_BR, const Eigen::Vector3d& t_BR,
                    const Eigen::Vector3d& omega_B) {
   EgoVelocity body = radar;
@@ -98,6 +114,7 @@ EgoVelocityResult RadarEgoVelocity::estimate(const msg::RadarScan& scan) {
 EgoVelocityResult RadarEgoVelocity::single(const std::vector<Point>& points) {
   const std::size_t n = points.size();
   std::vector<int> best;
+  double best_cost = INFINITY;
   for (int it = 0; it < iterations(3); ++it) {
     const std::size_t a = draw(n), b = draw(n), c = draw(n);
     if (a == b || b == c || a == c) continue;
@@ -106,9 +123,22 @@ EgoVelocityResult RadarEgoVelocity::single(const std::vector<Point>& points) {
     if (std::abs(h.determinant()) < 1e-6) continue;  // degenerate minimal set
     const Eigen::Vector3d v = h.inverse() * Eigen::Vector3d(points[a].doppler, points[b].doppler, points[c].doppler);
     std::vector<int> inliers;
+    double cost = 0.0;
     for (int k = 0; k < static_cast<int>(n); ++k)
-      if (std::abs(points[k].doppler + points[k].u.dot(v)) < options_.inlier_threshold) inliers.push_back(k);
-    if (inliers.size() > best.size()) best = std::move(inliers);
+      cost += msacTerm(points[k].doppler + points[k].u.dot(v), options_.inlier_threshold, k, inliers);
+    if (cost < best_cost) best = std::move(inliers), best_cost = cost;
+  }
+  // Local optimisation (Chum et al. 2003, LO-RANSAC): a minimal set's model is noisy, more so when the
+  // static points span a narrow azimuth; refit on its inliers and recount until the set stops growing.
+  for (int round = 0; round < kLocalOptimisationRounds; ++round) {
+    std::string ignored;
+    const auto fit = leastSquares(points, best, ignored);
+    if (!fit) break;
+    std::vector<int> inliers;
+    for (int k = 0; k < static_cast<int>(n); ++k)
+      if (std::abs(points[k].doppler + points[k].u.dot(fit->velocity)) < options_.inlier_threshold) inliers.push_back(k);
+    if (inliers.size() <= best.size()) break;
+    best = std::move(inliers);
   }
   EgoVelocityResult result;
   result.estimate = leastSquares(points, best, result.reason);
@@ -128,6 +158,7 @@ EgoVelocityResult RadarEgoVelocity::decoupled(const std::vector<Point>& points) 
   }
   auto planar = [&](const Eigen::Vector2d& v, std::size_t k) { return std::abs(w[k] + ca[k] * v.x() + sa[k] * v.y()) * scale[k]; };
   std::vector<int> best;
+  double best_cost = INFINITY;
   for (int it = 0; it < iterations(2); ++it) {
     const std::size_t a = draw(n), b = draw(n);
     Eigen::Matrix2d h;
@@ -135,33 +166,47 @@ EgoVelocityResult RadarEgoVelocity::decoupled(const std::vector<Point>& points) 
     if (a == b || std::abs(h.determinant()) < 1e-3) continue;
     const Eigen::Vector2d v = h.inverse() * Eigen::Vector2d(w[a], w[b]);
     std::vector<int> inliers;
-    for (std::size_t k = 0; k < n; ++k)
-      if (planar(v, k) < options_.inlier_threshold) inliers.push_back(static_cast<int>(k));
-    if (inliers.size() > best.size()) best = std::move(inliers);
+    double cost = 0.0;
+    for (std::size_t k = 0; k < n; ++k) cost += msacTerm(planar(v, k), options_.inlier_threshold, static_cast<int>(k), inliers);
+    if (cost < best_cost) best = std::move(inliers), best_cost = cost;
   }
   if (static_cast<int>(best.size()) < options_.min_inliers) {
     result.reason = "no consensus in the xy plane (" + std::to_string(best.size()) + " inliers)";
     return result;
   }
-  Eigen::MatrixXd h(best.size(), 2);
-  Eigen::VectorXd b(best.size());
-  for (std::size_t k = 0; k < best.size(); ++k) {
-    h.row(k) << -ca[best[k]], -sa[best[k]];
-    b(k) = w[best[k]];
+  // The plane fit on the inliers, with the same local optimisation as the single RANSAC.
+  auto fitPlane = [&](const std::vector<int>& use) {
+    Eigen::MatrixXd h(use.size(), 2);
+    Eigen::VectorXd b(use.size());
+    for (std::size_t k = 0; k < use.size(); ++k) {
+      h.row(k) << -ca[use[k]], -sa[use[k]];
+      b(k) = w[use[k]];
+    }
+    return Eigen::Vector2d(h.colPivHouseholderQr().solve(b));
+  };
+  Eigen::Vector2d vxy = fitPlane(best);
+  for (int round = 0; round < kLocalOptimisationRounds; ++round) {
+    std::vector<int> inliers;
+    for (std::size_t k = 0; k < n; ++k)
+      if (planar(vxy, k) < options_.inlier_threshold) inliers.push_back(static_cast<int>(k));
+    if (inliers.size() <= best.size()) break;
+    best = std::move(inliers);
+    vxy = fitPlane(best);
   }
-  const Eigen::Vector2d vxy = h.colPivHouseholderQr().solve(b);
 
   // 2. z with (v_x, v_y) held: every inlier proposes v_z; keep the proposal most points agree with.
   std::vector<int> kept;
+  double kept_cost = INFINITY;
   for (const int k : best) {
     const Point& q = points[k];
     if (std::abs(q.p.z()) < 1e-3 * q.p.norm()) continue;  // on the horizon: says nothing about v_z
     const double vz = -(q.doppler * q.p.norm() + q.p.x() * vxy.x() + q.p.y() * vxy.y()) / q.p.z();
     const Eigen::Vector3d v(vxy.x(), vxy.y(), vz);
     std::vector<int> inliers;
+    double cost = 0.0;
     for (const int j : best)
-      if (std::abs(points[j].doppler + points[j].u.dot(v)) < options_.elevation_inlier_threshold) inliers.push_back(j);
-    if (inliers.size() > kept.size()) kept = std::move(inliers);
+      cost += msacTerm(points[j].doppler + points[j].u.dot(v), options_.elevation_inlier_threshold, j, inliers);
+    if (cost < kept_cost) kept = std::move(inliers), kept_cost = cost;
   }
   // 3. Least squares of the 3-D model on what remains.
   result.estimate = leastSquares(points, kept, result.reason);

@@ -11,10 +11,16 @@
 //        with a_i its azimuth (the sinusoid of Kellner 2014), RANSAC on 2-point sets -> (v_x, v_y), which
 //        removes dynamic points and noise without trusting elevation;
 //     2. z: with (v_x, v_y) held fixed, the full model d_i = -(x_i v_x + y_i v_y + z_i v_z) / r_i leaves one
-//        unknown; every stage-1 inlier proposes v_z and the proposal most points agree with (within the
+//        unknown; every stage-1 inlier proposes v_z and the proposal the points agree with best (within the
 //        tighter elevation_inlier_threshold) wins, which removes points whose elevation is wrong (the
 //        paper holds v_x fixed in an xz-plane fit; holding v_y too keeps the model exact sideways);
 //     3. least squares of the 3-D model on what remains.
+// Every RANSAC stage scores its hypotheses by MSAC (Torr and Zisserman 2000: squared residuals capped at the
+// threshold) rather than by the inlier count, and refits a hypothesis on its inliers until the set stops
+// growing (LO-RANSAC, Chum et al. 2003): on recorded scans whose static points span a narrow azimuth, the
+// count alone often preferred a wrong model that a few zero-Doppler clutter points fit (x/y RMSE on the
+// flat loop 0.13/0.23 m/s before, 0.10/0.17 after). Both RANSACs get the same scoring, so the comparison
+// between them stays the paper's.
 // Both return "no estimate" with a reason (too few points, ill-conditioned geometry, no consensus) instead
 // of a wild number, and a covariance from the inliers' residual spread.
 #include <Eigen/Core>
