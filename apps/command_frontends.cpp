@@ -152,7 +152,7 @@ void writeJson(const std::string& path, const std::string& run, const std::vecto
 
 void printTally(const ErrorTally& e) {
   const Eigen::Vector3d r = e.rmse();
-  std::printf("  %-22s %8.4f %8.4f %8.4f %8.4f   %5.1f %%", e.name.c_str(), r.x(), r.y(), r.z(), r.norm(),
+  std::printf("  %-36s %8.4f %8.4f %8.4f %8.4f   %5.1f %%", e.name.c_str(), r.x(), r.y(), r.z(), r.norm(),
               100.0 * e.missingShare());
   for (const auto& [reason, n] : e.reasons) std::printf("  %s: %ld", reason.c_str(), n);
   std::printf("\n");
@@ -196,12 +196,15 @@ int runFrontends(const std::string& run_dir, const std::string& json) {
   const estimator::LegKinematics kinematics(data.urdf_path, data.meta.body_frame);
   const std::string metadata = run_dir + "/metadata.yaml";
   const std::array<estimator::ContactModel, 2> models = {estimator::ContactModel::Point, estimator::ContactModel::Rolling};
-  std::vector<ErrorTally> leg(2), feet(2);
+  // Per stance foot: all of them, then split by whether the foot is still settling after its touchdown.
+  std::vector<ErrorTally> leg(2), feet(6);
   std::vector<estimator::LegVelocity> legs;
   for (int m = 0; m < 2; ++m) {
     legs.emplace_back(kinematics, estimator::legVelocityOptions(data.meta, metadata, models[m]));
     leg[m].name = m == 0 ? "point contact" : "rolling contact";
-    feet[m].name = leg[m].name + " (per foot)";
+    feet[m].name = leg[m].name + " per foot";
+    feet[2 + m].name = leg[m].name + " per foot, settled";
+    feet[4 + m].name = leg[m].name + " per foot, touchdown";
   }
   const double contact_tolerance = 0.5 / data.meta.contact_rate;
   for (const msg::JointState& js : data.joints) {
@@ -218,8 +221,11 @@ int runFrontends(const std::string& run_dir, const std::string& json) {
         continue;
       }
       const estimator::LegVelocityResult r = legs[m].estimate(js, *contact, *omega_B, up_B);
-      for (const estimator::FootVelocity& f : r.feet)
-        if (f.used) feet[m].add(f.v_B - *v_true);
+      for (const estimator::FootVelocity& f : r.feet) {
+        if (!f.used) continue;
+        feet[m].add(f.v_B - *v_true);
+        feet[(f.settling ? 4 : 2) + m].add(f.v_B - *v_true);
+      }
       if (!r.estimate) {
         leg[m].miss(r.reason);
         continue;
@@ -230,7 +236,7 @@ int runFrontends(const std::string& run_dir, const std::string& json) {
 
   std::printf("front-end errors of %s (%s), against ground_truth.csv's body-frame velocity\n", run_dir.c_str(),
               data.meta.scenario.c_str());
-  std::printf("  %-22s %8s %8s %8s %8s   %s\n", "RMSE m/s", "x", "y", "z", "norm", "no estimate");
+  std::printf("  %-36s %8s %8s %8s %8s   %s\n", "RMSE m/s", "x", "y", "z", "norm", "no estimate");
   std::printf(" radar ego-velocity (%zu scans, body frame via T_BR and the gyro)\n", data.radar.size());
   for (const ErrorTally& e : radar) printTally(e);
   std::printf(" leg velocity (%zu joint samples; rolling term's up direction from the GROUND-TRUTH attitude)\n",

@@ -42,8 +42,8 @@ void perSample(benchmark::State& state, ContactModel model) {
   const auto data = samples();
   coral::estimator::LegVelocityOptions options;
   options.contact = model;
-  const coral::estimator::LegVelocity legs(coral::estimator::LegKinematics(std::string(CORAL_SOURCE_DIR) + "/models/spot_like.urdf"),
-                                           options);
+  coral::estimator::LegVelocity legs(coral::estimator::LegKinematics(std::string(CORAL_SOURCE_DIR) + "/models/spot_like.urdf"),
+                                     options);
   coral::msg::ContactState contact;
   contact.contact.fill(true);
   std::size_t i = 0;

@@ -48,14 +48,25 @@ const msg::ContactState* contactAt(const std::vector<msg::ContactState>& contact
 LegVelocity::LegVelocity(LegKinematics kinematics, LegVelocityOptions options)
     : kinematics_(std::move(kinematics)), options_(options) {
   // The model term keeps every foot's covariance invertible.
-  if (!(options_.foot_velocity_std_horizontal > 0.0) || !(options_.foot_velocity_std_vertical > 0.0) ||
-      !(options_.joint_velocity_std >= 0.0) || !(options_.gyro_std >= 0.0))
-    throw std::invalid_argument("leg velocity: foot_velocity_std figures must be > 0 and the noise figures >= 0");
+  const LegVelocityOptions& o = options_;
+  if (!(o.foot_velocity_std_horizontal > 0.0) || !(o.foot_velocity_std_vertical > 0.0) ||
+      !(o.touchdown_velocity_std_horizontal > 0.0) || !(o.touchdown_velocity_std_vertical > 0.0) ||
+      !(o.touchdown_settle_time >= 0.0) || !(o.joint_velocity_std >= 0.0) || !(o.gyro_std >= 0.0))
+    throw std::invalid_argument("leg velocity: the velocity_std figures must be > 0 and the others >= 0");
 }
 
 LegVelocityResult LegVelocity::estimate(const msg::JointState& joints, const msg::ContactState& contact,
-                                        const Eigen::Vector3d& omega_B, const Eigen::Vector3d& up_B) const {
+                                        const Eigen::Vector3d& omega_B, const Eigen::Vector3d& up_B) {
   LegVelocityResult result;
+  // Stance bookkeeping first, so that a sample without an estimate still marks touchdowns.
+  if (last_t_ && joints.t < *last_t_) stance_start_ = {};
+  last_t_ = joints.t;
+  for (int leg = 0; leg < msg::kLegs; ++leg) {
+    if (!contact.contact[leg])
+      stance_start_[leg].reset();
+    else if (!stance_start_[leg])
+      stance_start_[leg] = joints.t;
+  }
   if (!omega_B.allFinite()) {
     result.reason = "non-finite gyro rate";
     return result;
@@ -68,8 +79,12 @@ LegVelocityResult LegVelocity::estimate(const msg::JointState& joints, const msg
   const bool rolling = options_.contact == ContactModel::Rolling;
   const double qd_var = options_.joint_velocity_std * options_.joint_velocity_std;
   const double gyro_var = options_.gyro_std * options_.gyro_std;
-  const double h = options_.foot_velocity_std_horizontal, v = options_.foot_velocity_std_vertical;
-  const Eigen::Matrix3d model_cov = h * h * Eigen::Matrix3d::Identity() + (v * v - h * h) * n_B * n_B.transpose();
+  const Eigen::Matrix3d nn = n_B * n_B.transpose();
+  auto modelCovariance = [&](double h, double v) { return h * h * Eigen::Matrix3d::Identity() + (v * v - h * h) * nn; };
+  const Eigen::Matrix3d settled_cov =
+      modelCovariance(options_.foot_velocity_std_horizontal, options_.foot_velocity_std_vertical);
+  const Eigen::Matrix3d touchdown_cov =
+      modelCovariance(options_.touchdown_velocity_std_horizontal, options_.touchdown_velocity_std_vertical);
 
   Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
   Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
@@ -86,6 +101,7 @@ LegVelocityResult LegVelocity::estimate(const msg::JointState& joints, const msg
       valid = valid && joints.valid[j] && std::isfinite(joints.position[j]) && std::isfinite(joints.velocity[j]);
       qdot[k] = joints.velocity[j];
     }
+    out.settling = joints.t - *stance_start_[leg] < options_.touchdown_settle_time;
     if (!valid) continue;
 
     const FootKinematics f = kinematics_.foot(leg, joints.position);
@@ -102,7 +118,7 @@ LegVelocityResult LegVelocity::estimate(const msg::JointState& joints, const msg
     }
     const Eigen::Matrix3d S_lever = skew(lever);
     const Eigen::Matrix3d cov = qd_var * d_qdot * d_qdot.transpose() + gyro_var * S_lever * S_lever.transpose() +
-                                model_cov;
+                                (out.settling ? touchdown_cov : settled_cov);
     out.used = true;
     out.v_B = v_B;
     out.covariance = cov;

@@ -24,8 +24,9 @@
 // Covariance of one foot's v_B, to first order:
 //   d v_B / d qdot  = -(J_p + r [n_B]x J_w)       with the encoders' rate noise (white + quantisation),
 //   d v_B / d omega = [p_B - r n_B]x              with the gyro's white noise,
-//   plus the model term s_h^2 (I - n n^T) + s_v^2 n n^T: what the contact model leaves out (touchdown
-//   impacts, the ground's give, creep, slip), larger along the up direction n where touchdowns act.
+//   plus the model term s_h^2 (I - n n^T) + s_v^2 n n^T: what the contact model leaves out (the ground's
+//   give, creep, slip), with larger figures in the first instants after a touchdown, when the foot still
+//   lands and rebounds. Tracking touchdowns makes LegVelocity stateful: feed it the samples in time order.
 // The joint-angle noise is left out: it enters as sigma_q (|omega| |p_B| + |qdot| |dJ/dq|) ~ 1.5e-4 rad x
 // ~3 m = 5e-4 m/s, under 1 % of the rate noise's variance at the testbed's figures.
 // Fusion: inverse-covariance weighting of the stance feet, v = (sum S_i^-1)^-1 sum S_i^-1 v_i (the feet's
@@ -54,18 +55,28 @@ struct LegVelocityOptions {
   // rad/s std of one gyro sample: noise density 8.73e-5 rad/s/sqrt(Hz) (sensors.imu.gyro_noise_density,
   // a 3DM-GX5-25 class unit) times sqrt(100 Hz) (rates.imu).
   double gyro_std = 8.73e-4;
-  // m/s std of the foot centre's motion that the contact model does not explain (touchdown impacts and
-  // the ground's give, creep, slip), across the ground (horizontal) and along the up direction: the
+  // m/s std of the foot centre's motion that the contact model does not explain (the ground's give, creep,
+  // slip), across the ground (horizontal) and along the up direction. Source for all four figures: the
   // per-foot RMS error of the rolling model against ground truth on the six recorded short scenarios
-  // (coral frontends, "per foot" rows: x 0.024-0.087, y 0.007-0.026, z 0.124-0.169 m/s; README
-  // "Estimator front-ends"). The vertical share is the touchdown transient of the first ~40 ms of stance.
-  double foot_velocity_std_horizontal = 0.04;
-  double foot_velocity_std_vertical = 0.15;
+  // (coral frontends, rows "rolling contact per foot, settled / touchdown"), rounded up. Settled feet:
+  // x 0.007-0.010, y 0.006-0.009, z 0.014-0.020 m/s.
+  double foot_velocity_std_horizontal = 0.01;
+  double foot_velocity_std_vertical = 0.02;
+  // The same in the first touchdown_settle_time s of a stance (from the contact sensor's rising edge), when
+  // the foot still lands at up to ~1 m/s, rebounds and settles into the ground's give: x 0.05-0.16,
+  // y 0.009-0.05, z 0.25-0.34 m/s. 0.08 s: the recorded stairs run's feet.csv shows the foot's vertical
+  // speed (RMS 0.99, 0.24, 0.10-0.17 m/s in the first 10, 20, 30-70 ms) under 0.035 m/s after 80 ms.
+  // These are the rolling model's figures; the point model's systematic error (the rolling motion it
+  // leaves out, ~0.05 m/s forward on the testbed) is not noise, and is what the paper's leg velocity bias
+  // b^l absorbs.
+  double touchdown_settle_time = 0.08;
+  double touchdown_velocity_std_horizontal = 0.1;
+  double touchdown_velocity_std_vertical = 0.3;
 };
 
 // The options with the noise figures of a dataset's metadata (sensors.joints.velocity_noise,
 // sensors.joints.velocity_resolution, sensors.imu.gyro_noise_density, rates.imu) and the given model;
-// the foot_velocity_std figures keep their defaults. A missing key is an error: msg::DatasetError naming
+// the model figures keep their defaults. A missing key is an error: msg::DatasetError naming
 // `metadata_path` and the key.
 LegVelocityOptions legVelocityOptions(const msg::DatasetMetadata& meta, const std::string& metadata_path,
                                       ContactModel contact);
@@ -77,6 +88,7 @@ const msg::ContactState* contactAt(const std::vector<msg::ContactState>& contact
 struct FootVelocity {
   bool stance = false;  // the contact sensor reports the foot on the ground
   bool used = false;    // stance, and its three encoders valid and finite: v_B is this foot's estimate
+  bool settling = false;  // stance began less than touchdown_settle_time ago (touchdown figures apply)
   Eigen::Vector3d v_B = Eigen::Vector3d::Zero();             // m/s, body frame
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();  // (m/s)^2
 };
@@ -95,15 +107,16 @@ struct LegVelocityResult {
 
 class LegVelocity {
  public:
-  // Throws std::invalid_argument unless the foot_velocity_std figures are > 0 and the others >= 0.
+  // Throws std::invalid_argument unless the velocity_std figures are > 0 and the others >= 0.
   LegVelocity(LegKinematics kinematics, LegVelocityOptions options = {});
 
-  // One joint sample with its contact state; omega_B the body's angular rate (rad/s, body frame, gyro
+  // One joint sample with its contact state (samples in time order: a foot's stance begins at the first
+  // sample that reports it; a sample earlier than the last one restarts every stance there); omega_B the body's angular rate (rad/s, body frame, gyro
   // bias already removed by the caller); up_B the up direction in the body frame (R_BW e_z, from the
   // attitude estimate; normalised here). No estimate (with the reason) when no foot is in stance, every
   // stance foot has an invalid or non-finite encoder, or omega_B / up_B are not finite.
   LegVelocityResult estimate(const msg::JointState& joints, const msg::ContactState& contact,
-                             const Eigen::Vector3d& omega_B, const Eigen::Vector3d& up_B) const;
+                             const Eigen::Vector3d& omega_B, const Eigen::Vector3d& up_B);
 
   const LegKinematics& kinematics() const { return kinematics_; }
   const LegVelocityOptions& options() const { return options_; }
@@ -111,6 +124,8 @@ class LegVelocity {
  private:
   LegKinematics kinematics_;
   LegVelocityOptions options_;
+  std::array<std::optional<double>, msg::kLegs> stance_start_;  // s, per leg while in stance
+  std::optional<double> last_t_;
 };
 
 }  // namespace coral::estimator

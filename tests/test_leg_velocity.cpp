@@ -117,7 +117,7 @@ TEST(LegVelocity, RollingSphereHasNoErrorAndPointContactTheKnownBias) {
 
 TEST(LegVelocity, FusesByInverseCovarianceAndSaysWhyThereIsNoEstimate) {
   const LegKinematics kin(kUrdf);
-  const LegVelocity lv(kin);
+  LegVelocity lv(kin);
   std::array<double, msg::kJoints> q{}, qd{};
   for (int leg = 0; leg < msg::kLegs; ++leg) {
     q[3 * leg + 1] = 0.75, q[3 * leg + 2] = -1.5;
@@ -168,6 +168,33 @@ TEST(LegVelocity, FusesByInverseCovarianceAndSaysWhyThereIsNoEstimate) {
   EXPECT_EQ(lv.estimate(joints, contact, omega, Eigen::Vector3d::Zero()).reason, "non-finite or zero up direction");
 }
 
+// A foot's first touchdown_settle_time s of stance carry the touchdown figures; a swing or a step back in
+// time restarts the stance.
+TEST(LegVelocity, TouchdownFiguresUntilTheFootHasSettled) {
+  LegVelocity lv{LegKinematics(kUrdf)};
+  const LegVelocityOptions& o = lv.options();
+  std::array<double, msg::kJoints> q{}, qd{};
+  for (int leg = 0; leg < msg::kLegs; ++leg) q[3 * leg + 1] = 0.75, q[3 * leg + 2] = -1.5;
+  msg::JointState joints = jointsAt(q, qd);
+  msg::ContactState stance, swing;
+  stance.contact = {true, false, false, false};
+  const Eigen::Vector3d omega = Eigen::Vector3d::Zero(), up = Eigen::Vector3d::UnitZ();
+  auto verticalStd = [&](double t, const msg::ContactState& c) {
+    joints.t = t;
+    const LegVelocityResult r = lv.estimate(joints, c, omega, up);
+    return r.estimate ? std::sqrt(up.dot(r.feet[0].covariance * up)) : -1.0;
+  };
+  const double settling = verticalStd(1.0, stance);
+  EXPECT_NEAR(settling, o.touchdown_velocity_std_vertical, 1e-3);
+  EXPECT_NEAR(verticalStd(1.0 + 0.5 * o.touchdown_settle_time, stance), settling, 1e-12);
+  const double settled = verticalStd(1.0 + 1.01 * o.touchdown_settle_time, stance);
+  EXPECT_NEAR(settled, o.foot_velocity_std_vertical, 1e-3);
+  EXPECT_EQ(verticalStd(1.2, swing), -1.0);
+  EXPECT_NEAR(verticalStd(1.21, stance), settling, 1e-12);                            // a new touchdown
+  EXPECT_NEAR(verticalStd(1.21 + 1.01 * o.touchdown_settle_time, stance), settled, 1e-12);
+  EXPECT_NEAR(verticalStd(0.5, stance), settling, 1e-12);                             // time went back
+}
+
 TEST(LegVelocity, NoiseFiguresFromTheMetadataAndContactsByTime) {
   msg::DatasetMetadata meta;
   meta.imu_rate = 100.0;
@@ -205,8 +232,8 @@ VelocityErrors errorsOnRun(const std::string& scenario) {
   const msg::Dataset data = msg::readDataset(dir);
   const LegKinematics kin(data.urdf_path, data.meta.body_frame);
   const std::string metadata = dir + "/metadata.yaml";
-  const LegVelocity point(kin, legVelocityOptions(data.meta, metadata, ContactModel::Point));
-  const LegVelocity rolling(kin, legVelocityOptions(data.meta, metadata, ContactModel::Rolling));
+  LegVelocity point(kin, legVelocityOptions(data.meta, metadata, ContactModel::Point));
+  LegVelocity rolling(kin, legVelocityOptions(data.meta, metadata, ContactModel::Rolling));
   msg::RowReader truth(dir + "/ground_truth.csv", msg::RowReader::Format::kCsv,
                        {"t", "vx", "vy", "vz", "vbx", "vby", "vbz", "wbx", "wby", "wbz"});
   const Eigen::Matrix3d R_BI = data.meta.T_BI.rotation.toRotationMatrix();
@@ -252,9 +279,13 @@ TEST(LegVelocity, RollingContactBeatsPointContactOnSimulatedRuns) {
   for (const char* scenario : {"flat_loop", "stairs"}) {
     const VelocityErrors e = errorsOnRun(scenario);
     EXPECT_GT(e.samples, 800);
-    EXPECT_LT(e.rmse_rolling.x(), e.rmse_point.x()) << scenario;
-    EXPECT_LT(e.rmse_rolling.norm(), 0.2) << scenario;
-    EXPECT_LT(e.rmse_point.norm(), 0.2) << scenario;
+    // The rolling term is the foot centre's forward motion as the shank turns: it is in x (the paper's
+    // Sec. V: rolling contact improves the horizontal velocity, not the vertical), where the point model's
+    // error is ~0.05 m/s on the testbed and the rolling model's under 0.01 m/s.
+    EXPECT_LT(e.rmse_rolling.x(), 0.5 * e.rmse_point.x()) << scenario;
+    EXPECT_LT(e.rmse_rolling.norm(), e.rmse_point.norm()) << scenario;
+    EXPECT_LT(e.rmse_rolling.norm(), 0.04) << scenario;
+    EXPECT_LT(e.rmse_point.norm(), 0.1) << scenario;
   }
 }
 
