@@ -2,7 +2,7 @@
 // Leg velocity: the body's velocity v_B (body frame) from the kinematics of each stance foot, and one fused
 // v_B with its covariance (paper Sec. IV-A, eq. (10)-(17)).
 //
-// Equation numbers follow the paper's displayed equations in Sec. IV-A, counted as the brief does:
+// Equation numbers: the paper's displayed equations of Sec. IV-A, one number per display:
 // (10) f_R, f_p (forward kinematics), (11) their derivatives J_R, J_p, (12) R_WC = R_WB R_BC and
 // p_WC = p_WB + R_WB p_BC, (13) omega_WB from differentiating (12), (14) the contact frame's rotation
 // R_WC^t = R_WC^{t-1} Exp(omega_WC dt) and its finite-difference Log, (15) omega_WB from the forward

@@ -168,6 +168,48 @@ TEST(LegVelocity, FusesByInverseCovarianceAndSaysWhyThereIsNoEstimate) {
   EXPECT_EQ(lv.estimate(joints, contact, omega, Eigen::Vector3d::Zero()).reason, "non-finite or zero up direction");
 }
 
+// The covariance is the rate and gyro noise pushed through d v_B / d qdot and d v_B / d omega: compared with
+// central differences of the estimate itself (model figures made negligible, one noise source at a time).
+TEST(LegVelocity, CovarianceMatchesNumericJacobians) {
+  const LegKinematics kin(kUrdf);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (ContactModel model : {ContactModel::Point, ContactModel::Rolling}) {
+    for (int trial = 0; trial < 8; ++trial) {
+      const int leg = trial % msg::kLegs;
+      std::array<double, msg::kJoints> q{}, qd{};
+      for (int j = 0; j < msg::kJoints; ++j) q[j] = u(rng), qd[j] = 2.0 * u(rng);
+      const Eigen::Vector3d omega(u(rng), u(rng), u(rng));
+      const Eigen::Vector3d up = Eigen::Vector3d(0.3 * u(rng), 0.3 * u(rng), 1.0).normalized();
+      msg::ContactState contact;
+      contact.contact[leg] = true;
+      LegVelocityOptions o;
+      o.contact = model;
+      o.foot_velocity_std_horizontal = o.foot_velocity_std_vertical = 1e-9;
+      o.touchdown_velocity_std_horizontal = o.touchdown_velocity_std_vertical = 1e-9;
+      auto velocity = [&](const std::array<double, msg::kJoints>& rates, const Eigen::Vector3d& w) {
+        LegVelocity lv(kin, o);
+        return lv.estimate(jointsAt(q, rates), contact, w, up).feet[leg].v_B;
+      };
+      constexpr double h = 1e-6;
+      Eigen::Matrix3d d_qdot, d_omega;
+      for (int k = 0; k < 3; ++k) {
+        auto plus = qd, minus = qd;
+        plus[3 * leg + k] += h, minus[3 * leg + k] -= h;
+        d_qdot.col(k) = (velocity(plus, omega) - velocity(minus, omega)) / (2 * h);
+        const Eigen::Vector3d dw = h * Eigen::Vector3d::Unit(k);
+        d_omega.col(k) = (velocity(qd, omega + dw) - velocity(qd, omega - dw)) / (2 * h);
+      }
+      o.joint_velocity_std = 1.0, o.gyro_std = 0.0;
+      const Eigen::Matrix3d rate_cov = LegVelocity(kin, o).estimate(jointsAt(q, qd), contact, omega, up).feet[leg].covariance;
+      o.joint_velocity_std = 0.0, o.gyro_std = 1.0;
+      const Eigen::Matrix3d gyro_cov = LegVelocity(kin, o).estimate(jointsAt(q, qd), contact, omega, up).feet[leg].covariance;
+      EXPECT_LT((rate_cov - d_qdot * d_qdot.transpose()).norm(), 1e-6);
+      EXPECT_LT((gyro_cov - d_omega * d_omega.transpose()).norm(), 1e-6);
+    }
+  }
+}
+
 // A foot's first touchdown_settle_time s of stance carry the touchdown figures; a swing or a step back in
 // time restarts the stance.
 TEST(LegVelocity, TouchdownFiguresUntilTheFootHasSettled) {
