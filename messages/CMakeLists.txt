@@ -3,6 +3,7 @@
 add_library(coral_messages
   csv.cpp
   dataset.cpp
+  tum_writer.cpp
 )
 target_include_directories(coral_messages PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(coral_messages PUBLIC Eigen3::Eigen yaml-cpp)
