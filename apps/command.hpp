@@ -29,5 +29,6 @@ std::string defaultOutput(const std::string& name);
 
 Command addSimCommand(CLI::App& app);
 Command addFrontendsCommand(CLI::App& app);
+Command addEstimateCommand(CLI::App& app);
 
 }  // namespace coral::app

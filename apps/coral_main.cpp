@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {
       addSimCommand(app),
       addFrontendsCommand(app),
+      addEstimateCommand(app),
   };
   try {
     app.parse(argc, argv);

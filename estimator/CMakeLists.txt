@@ -1,6 +1,7 @@
 # estimator: sees only messages/ and the robot's URDF, never sim/ or sensors/ (as on a real robot).
 add_library(coral_estimator
   attitude_filter.cpp
+  ekf_rio.cpp
   gyro_preintegration.cpp
   leg_kinematics.cpp
   leg_velocity.cpp
