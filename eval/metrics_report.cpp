@@ -10,7 +10,7 @@
 namespace coral::eval {
 namespace {
 
-using nlohmann::json;
+using json = nlohmann::ordered_json;  // keys in the order written
 
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
