@@ -50,6 +50,8 @@ AlignmentTransform alignTrajectory(const std::vector<msg::PoseStamped>& est, con
     T.t = mean_gt - T.R * mean_est;
     return T;
   }
+  if (alignment == Alignment::Sim3 && (p_est.colwise() - p_est.rowwise().mean()).squaredNorm() == 0.0)
+    throw EvalError("sim3 alignment needs an estimate that moves (its positions are all equal)");
   const Eigen::Matrix4d S = Eigen::umeyama(p_est, p_gt, alignment == Alignment::Sim3);
   // umeyama returns [s R, t; 0, 1]; the columns of s R have norm s.
   T.scale = alignment == Alignment::Sim3 ? S.block<3, 1>(0, 0).norm() : 1.0;

@@ -34,7 +34,8 @@ struct AlignmentTransform {
   msg::PoseStamped apply(const msg::PoseStamped& est) const;
 };
 
-// est[k] and gt[k] are associated poses (same length, at least one pair).
+// est[k] and gt[k] are associated poses (same length, at least one pair). Throws EvalError for sim3 when
+// the estimate's positions are all equal (no scale to find).
 AlignmentTransform alignTrajectory(const std::vector<msg::PoseStamped>& est, const std::vector<msg::PoseStamped>& gt,
                                    Alignment alignment);
 

@@ -262,6 +262,12 @@ TEST(TrajectoryMetrics, InputThatCannotBeScoredIsAClearError) {
   Trajectory standing = gt;
   for (PoseStamped& p : standing) p.position = Eigen::Vector3d(1.0, 2.0, 0.5);
   EXPECT_NE(message(gt, standing).find("zero path length"), std::string::npos);
+  Trajectory backwards = gt;
+  std::swap(backwards[3], backwards[4]);
+  EXPECT_NE(message(backwards, gt).find("the estimate's time does not increase at pose 5"), std::string::npos);
+  TrajectoryMetricsOptions sim3;
+  sim3.alignment = Alignment::Sim3;
+  EXPECT_THROW(scoreTrajectory(standing, gt, sim3), EvalError);
   EXPECT_THROW(parseAlignment("umeyama"), EvalError);
   EXPECT_EQ(parseAlignment("sim3"), Alignment::Sim3);
 }
