@@ -20,5 +20,5 @@ coral_test(test_dataset coral_messages)
 coral_test(test_sensors coral_sensors)
 coral_test(test_radar coral_sensors)
 coral_test(test_radar_ego_velocity coral_estimator)
-coral_test(test_trajectory_metrics coral_eval)
+coral_test(test_trajectory_metrics coral_eval coral_sim)  # coral_sim: a real ground truth to score
 coral_test(test_result_tables coral_eval)

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -11,6 +12,9 @@
 #include "eval/metrics_report.hpp"
 #include "eval/trajectory_metrics.hpp"
 #include "messages/dataset.hpp"
+#include "sim/scenario.hpp"
+#include "sim/simulation.hpp"
+#include "sim/world.hpp"
 
 namespace coral::eval {
 namespace {
@@ -306,6 +310,42 @@ TEST(MetricsReport, EveryOutputNamesTheAlignmentAndTheJsonHasNullForMissingNumbe
   EXPECT_EQ(sparse.rte.lengths[0].translation_stats.count, 0u);
   EXPECT_NE(metricsJson(sparse, options, files).find("null"), std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+TEST(TrajectoryMetrics, ScoresASimulatedGroundTruth) {
+  // 6 s of the stairs scenario: the simulator's own 1-kHz ground_truth.tum, read back with msg::readTum.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "coral_test_trajectory_metrics_sim";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string root = CORAL_SOURCE_DIR;
+  sim::World world(sim::loadScenario(root + "/scenarios/stairs.yaml"), root + "/models/spot_like.xml");
+  sim::Simulation simulation(world);
+  const sim::RunSummary summary = simulation.run(6.0, dir.string());
+  const Trajectory gt = msg::readTum((dir / "ground_truth.tum").string());
+  std::filesystem::remove_all(dir);
+  ASSERT_GT(gt.size(), 5000u);
+
+  // An estimate at the radar's 20 Hz that reads every distance 5 % long, in a world frame turned and moved.
+  Trajectory est;
+  for (std::size_t k = 0; k < gt.size(); k += 50) est.push_back(gt[k]);
+  if (est.back().t != gt.back().t) est.push_back(gt.back());  // so the estimate spans all of the truth
+  const Eigen::Matrix3d R = yawQuaternion(-70.0 * kDeg).toRotationMatrix();
+  est = transformed(est, R, Eigen::Vector3d(4.0, -3.0, 0.2), 1.05);
+
+  const TrajectoryMetrics m = scoreTrajectory(est, gt, withAlignment(Alignment::Sim3));
+  EXPECT_EQ(m.associated_poses, est.size());
+  // The path length is the simulator's own 3-D trunk path (summary.json's distance_walked).
+  EXPECT_NEAR(m.path_length, summary.distance_walked, 1e-9 * summary.distance_walked);
+  EXPECT_NEAR(m.transform.scale, 1.0 / 1.05, 1e-12);
+  expectAllZero(m, 1e-9);
+  // Without the scale, each pair is off by 5 % of its chord |p_gt,j - p_gt,i|; the pairs span L to within
+  // a pose spacing (4 cm) and the trunk's sway and bob make the path a little longer than the chord.
+  const TrajectoryMetrics posyaw = scoreTrajectory(est, gt);
+  std::printf("drift without the scale: %.4f %%\n", posyaw.drift());
+  EXPECT_LT(posyaw.drift(), 5.0);
+  EXPECT_GT(posyaw.drift(), 4.5);
+  EXPECT_NEAR(posyaw.rteRotation(), 0.0, 1e-9);
+  EXPECT_NEAR(posyaw.ateRotation(), 0.0, 1e-9);
 }
 
 }  // namespace
