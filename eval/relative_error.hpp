@@ -13,7 +13,6 @@
 //     angle of R_E (deg).
 // Reported per length and pooled over all lengths: RTE_t and RTE_r are the RMSE of the pooled
 // translation (m) and rotation (deg) errors, drift the mean of the pooled translation errors in % of L.
-#include <array>
 #include <vector>
 
 #include "eval/error_statistics.hpp"

@@ -1,5 +1,6 @@
 #include "eval/trajectory_metrics.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -15,7 +16,12 @@ std::string format(const char* fmt, Args... args) {
   return buffer;
 }
 
-void checkTimeOrder(const std::vector<msg::PoseStamped>& poses, const char* what) {
+// What msg::readTum guarantees for files, checked again for trajectories handed over in memory.
+void checkPoses(const std::vector<msg::PoseStamped>& poses, const char* what) {
+  for (std::size_t k = 0; k < poses.size(); ++k)
+    if (!std::isfinite(poses[k].t) || !poses[k].position.allFinite() || !poses[k].orientation.coeffs().allFinite() ||
+        poses[k].orientation.norm() == 0.0)
+      throw EvalError(format("the %s's pose %zu (t %.6f) is not a finite pose", what, k + 1, poses[k].t));
   for (std::size_t k = 1; k < poses.size(); ++k)
     if (!(poses[k].t > poses[k - 1].t))
       throw EvalError(format("the %s's time does not increase at pose %zu (t %.6f after %.6f)", what, k + 1,
@@ -28,8 +34,8 @@ TrajectoryMetrics scoreTrajectory(const std::vector<msg::PoseStamped>& est, cons
                                   const TrajectoryMetricsOptions& options) {
   if (est.empty()) throw EvalError("the estimate has no poses");
   if (gt.empty()) throw EvalError("the ground truth has no poses");
-  checkTimeOrder(est, "estimate");
-  checkTimeOrder(gt, "ground truth");
+  checkPoses(est, "estimate");
+  checkPoses(gt, "ground truth");
   const double dt = options.association.max_dt;
   if (est.back().t < gt.front().t - dt || est.front().t > gt.back().t + dt)
     throw EvalError(format("no overlap in time: the estimate spans %.3f..%.3f s, the ground truth %.3f..%.3f s",

@@ -41,9 +41,10 @@ struct TrajectoryMetrics {
   double drift() const { return rte.translation_pct_stats.mean; }       // % of L
 };
 
-// Throws EvalError when the pair cannot be scored: an empty trajectory, time not strictly increasing, no
-// overlap in time, fewer than min_associated_poses associated poses, a ground truth that does not move
-// over the associated span, or (sim3) an estimate that does not move.
+// Throws EvalError when the pair cannot be scored: an empty trajectory, a non-finite pose (or a zero
+// quaternion), time not strictly increasing, no overlap in time, fewer than min_associated_poses
+// associated poses, a ground truth that does not move over the associated span, or (sim3) an estimate
+// that does not move.
 TrajectoryMetrics scoreTrajectory(const std::vector<msg::PoseStamped>& est, const std::vector<msg::PoseStamped>& gt,
                                   const TrajectoryMetricsOptions& options = {});
 

@@ -269,6 +269,9 @@ TEST(TrajectoryMetrics, InputThatCannotBeScoredIsAClearError) {
   Trajectory backwards = gt;
   std::swap(backwards[3], backwards[4]);
   EXPECT_NE(message(backwards, gt).find("the estimate's time does not increase at pose 5"), std::string::npos);
+  Trajectory diverged = gt;
+  diverged[7].position.x() = NAN;
+  EXPECT_NE(message(diverged, gt).find("the estimate's pose 8 (t 0.700000) is not a finite pose"), std::string::npos);
   TrajectoryMetricsOptions sim3;
   sim3.alignment = Alignment::Sim3;
   EXPECT_THROW(scoreTrajectory(standing, gt, sim3), EvalError);
