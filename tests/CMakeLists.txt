@@ -21,4 +21,6 @@ coral_test(test_sensors coral_sensors)
 coral_test(test_radar coral_sensors)
 coral_test(test_radar_ego_velocity coral_estimator)
 coral_test(test_trajectory_metrics coral_eval coral_sim)  # coral_sim: a real ground truth to score
+target_compile_definitions(test_trajectory_metrics PRIVATE CORAL_BINARY="$<TARGET_FILE:coral>")  # `coral eval` end to end
+add_dependencies(test_trajectory_metrics coral)
 coral_test(test_result_tables coral_eval)

@@ -1,12 +1,15 @@
 // Trajectory scoring (eval/): hand-made trajectories with known answers for association, every alignment,
 // ATE and RTE, and the errors on input that cannot be scored.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "eval/eval_error.hpp"
 #include "eval/metrics_report.hpp"
@@ -349,6 +352,61 @@ TEST(TrajectoryMetrics, ScoresASimulatedGroundTruth) {
   EXPECT_GT(posyaw.drift(), 4.5);
   EXPECT_NEAR(posyaw.rteRotation(), 0.0, 1e-9);
   EXPECT_NEAR(posyaw.ateRotation(), 0.0, 1e-9);
+}
+
+// `coral eval` end to end: exit 0 and the three files on good input, exit 2 with a one-line error naming
+// the file and line on bad input, and no overwriting of an earlier result.
+TEST(CoralEval, ExitCodesAndOutputs) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "coral_test_coral_eval";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  auto writeTum = [&](const std::string& name, const Trajectory& tr) {
+    std::ofstream out(dir / name);
+    out.precision(17);
+    for (const PoseStamped& p : tr)
+      out << p.t << ' ' << p.position.x() << ' ' << p.position.y() << ' ' << p.position.z() << ' '
+          << p.orientation.x() << ' ' << p.orientation.y() << ' ' << p.orientation.z() << ' ' << p.orientation.w()
+          << '\n';
+    return (dir / name).string();
+  };
+  const Trajectory gt = loop(400, 40.0);
+  const std::string gt_path = writeTum("gt.tum", gt);
+  const std::string est_path =
+      writeTum("est.tum", transformed(gt, yawQuaternion(0.3).toRotationMatrix(), Eigen::Vector3d(1.0, 2.0, 0.0)));
+  const std::string log = (dir / "log.txt").string();
+  auto coral = [&](const std::string& args) {
+    const int status = std::system((std::string(CORAL_BINARY) + " eval " + args + " > " + log + " 2>&1").c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  auto logText = [&] {
+    std::ifstream in(log);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string json = (dir / "m.json").string(), csv = (dir / "m.csv").string(), errors = (dir / "e.csv").string();
+  ASSERT_EQ(coral(est_path + " " + gt_path + " --json " + json + " --csv " + csv + " --errors " + errors), 0) << logText();
+  EXPECT_NE(logText().find("alignment posyaw; 400 of 400"), std::string::npos) << logText();
+  EXPECT_NE(logText().find("ATE_t 0.0000 m"), std::string::npos) << logText();
+  for (const std::string& f : {json, csv, errors}) EXPECT_TRUE(std::filesystem::exists(f)) << f;
+  // An existing result is kept.
+  EXPECT_EQ(coral(est_path + " " + gt_path + " --json " + json), 2);
+  EXPECT_NE(logText().find("already exists"), std::string::npos) << logText();
+  EXPECT_EQ(coral(est_path + " " + gt_path + " --json " + json + " --force --align none"), 0) << logText();
+  EXPECT_NE(logText().find("alignment none"), std::string::npos) << logText();
+  // Bad input: a broken line, a missing file, an unknown alignment, no overlap.
+  {
+    std::ofstream bad(dir / "bad.tum");
+    bad << "0 0 0 0 0 0 0 1\n0.1 1 0 zero 0 0 0 1\n";
+  }
+  EXPECT_EQ(coral((dir / "bad.tum").string() + " " + gt_path), 2);
+  EXPECT_NE(logText().find("bad.tum:2: field 'tz'"), std::string::npos) << logText();
+  EXPECT_EQ(coral((dir / "missing.tum").string() + " " + gt_path), 2);
+  EXPECT_NE(logText().find("missing.tum"), std::string::npos) << logText();
+  EXPECT_EQ(coral(est_path + " " + gt_path + " --align yawonly"), 2);
+  Trajectory later = gt;
+  for (PoseStamped& p : later) p.t += 1000.0;
+  EXPECT_EQ(coral(writeTum("later.tum", later) + " " + gt_path), 2);
+  EXPECT_NE(logText().find("no overlap in time"), std::string::npos) << logText();
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
