@@ -30,6 +30,16 @@ void checkPoses(const std::vector<msg::PoseStamped>& poses, const char* what) {
 
 }  // namespace
 
+double metricByName(const TrajectoryMetrics& m, std::string_view name) {
+  if (name == "ATE_t") return m.ateTranslation();
+  if (name == "ATE_r") return m.ateRotation();
+  if (name == "ATE_z") return m.ateZ();
+  if (name == "RTE_t") return m.rteTranslation();
+  if (name == "RTE_r") return m.rteRotation();
+  if (name == "drift") return m.drift();
+  throw EvalError("unknown metric '" + std::string(name) + "' (expected ATE_t, ATE_r, RTE_t, RTE_r, ATE_z or drift)");
+}
+
 TrajectoryMetrics scoreTrajectory(const std::vector<msg::PoseStamped>& est, const std::vector<msg::PoseStamped>& gt,
                                   const TrajectoryMetricsOptions& options) {
   if (est.empty()) throw EvalError("the estimate has no poses");

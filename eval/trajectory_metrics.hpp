@@ -4,6 +4,7 @@
 // ATE_r, ATE_z) on the aligned estimate and RTE (RTE_t, RTE_r, drift) on sub-trajectories. The README's
 // "Scoring" section states every definition; each step's header has its own.
 #include <cstddef>
+#include <string_view>
 #include <vector>
 
 #include "eval/absolute_error.hpp"
@@ -40,6 +41,11 @@ struct TrajectoryMetrics {
   double rteRotation() const { return rte.rotation_stats.rmse; }        // RTE_r, deg
   double drift() const { return rte.translation_pct_stats.mean; }       // % of L
 };
+
+// A headline number by the name the paper's tables use ("ATE_t", "ATE_r", "RTE_t", "RTE_r", "ATE_z"), or
+// "drift", so tables of measured and published values share their column names. Throws EvalError for
+// any other name.
+double metricByName(const TrajectoryMetrics& m, std::string_view name);
 
 // Throws EvalError when the pair cannot be scored: an empty trajectory, a non-finite pose (or a zero
 // quaternion), time not strictly increasing, no overlap in time, fewer than min_associated_poses

@@ -102,6 +102,9 @@ TEST(TrajectoryMetrics, PureOffsetVanishesAfterPosYawAndEqualsTheOffsetWithNone)
   expectAllZero(scoreTrajectory(est, gt), 1e-9);
   const TrajectoryMetrics none = scoreTrajectory(est, gt, withAlignment(Alignment::None));
   EXPECT_NEAR(none.ateTranslation(), offset.norm(), 1e-9);
+  EXPECT_EQ(metricByName(none, "ATE_t"), none.ateTranslation());
+  EXPECT_EQ(metricByName(none, "ATE_z"), none.ateZ());
+  EXPECT_THROW(metricByName(none, "ATE"), EvalError);
   EXPECT_NEAR(none.ateZ(), 1.2, 1e-9);
   EXPECT_NEAR(none.ateRotation(), 0.0, 1e-9);
   // Relative errors do not see a rigid offset whatever the alignment.
