@@ -81,7 +81,8 @@ Command addEvalCommand(CLI::App& app) {
           "SECONDS > 0"));
   cli->add_option("--json", args->json, "write every metric as JSON");
   cli->add_option("--csv", args->csv, "write the headline metrics as a one-row CSV");
-  cli->add_option("--errors", args->errors, "write per-pose ATE errors as CSV (t,translation_m,rotation_deg,z_m)");
+  cli->add_option("--errors", args->errors,
+                  "write per-pose ATE errors as CSV (t,translation_m,rotation_deg,z_m,alignment)");
   cli->add_flag("--force", args->force, "overwrite output files that exist");
   return {cli, [args] { return runEval(*args); }};
 }

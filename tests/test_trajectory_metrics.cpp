@@ -27,7 +27,9 @@ using Trajectory = std::vector<PoseStamped>;
 
 constexpr double kDeg = M_PI / 180.0;
 
-Eigen::Quaterniond yawQuaternion(double yaw) { return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())); }
+Eigen::Quaterniond yawQuaternion(double yaw) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+}
 
 // A walk on a closed curve with some height, heading along the path, n poses over `duration` s.
 Trajectory loop(std::size_t n, double duration = 60.0) {
@@ -386,7 +388,8 @@ TEST(CoralEval, ExitCodesAndOutputs) {
     return std::string(std::istreambuf_iterator<char>(in), {});
   };
   const std::string json = (dir / "m.json").string(), csv = (dir / "m.csv").string(), errors = (dir / "e.csv").string();
-  ASSERT_EQ(coral(est_path + " " + gt_path + " --json " + json + " --csv " + csv + " --errors " + errors), 0) << logText();
+  ASSERT_EQ(coral(est_path + " " + gt_path + " --json " + json + " --csv " + csv + " --errors " + errors), 0)
+      << logText();
   EXPECT_NE(logText().find("alignment posyaw; 400 of 400"), std::string::npos) << logText();
   EXPECT_NE(logText().find("ATE_t 0.0000 m"), std::string::npos) << logText();
   for (const std::string& f : {json, csv, errors}) EXPECT_TRUE(std::filesystem::exists(f)) << f;
