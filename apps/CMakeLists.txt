@@ -5,6 +5,7 @@ add_executable(coral
   command_sim.cpp
   command_frontends.cpp
   command_estimate.cpp
+  command_eval.cpp
 )
 target_include_directories(coral PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(coral PRIVATE coral_experiments CLI11::CLI11)
+target_link_libraries(coral PRIVATE coral_experiments coral_eval CLI11::CLI11)

@@ -30,5 +30,6 @@ std::string defaultOutput(const std::string& name);
 Command addSimCommand(CLI::App& app);
 Command addFrontendsCommand(CLI::App& app);
 Command addEstimateCommand(CLI::App& app);
+Command addEvalCommand(CLI::App& app);
 
 }  // namespace coral::app

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
       addSimCommand(app),
       addFrontendsCommand(app),
       addEstimateCommand(app),
+      addEvalCommand(app),
   };
   try {
     app.parse(argc, argv);

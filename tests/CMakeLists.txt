@@ -23,6 +23,9 @@ coral_test(test_radar_ego_velocity coral_estimator)
 coral_test(test_odometry_factors coral_estimator)
 coral_test(test_sliding_window_odometry coral_estimator)
 coral_test(test_trajectory_metrics coral_eval)
+coral_test(test_trajectory_metrics coral_eval coral_sim)  # coral_sim: a real ground truth to score
+target_compile_definitions(test_trajectory_metrics PRIVATE CORAL_BINARY="$<TARGET_FILE:coral>")  # `coral eval` end to end
+add_dependencies(test_trajectory_metrics coral)
 coral_test(test_result_tables coral_eval)
 coral_test(test_leg_kinematics coral_estimator coral_sensors coral_sim)
 coral_test(test_leg_velocity coral_estimator coral_sensors coral_sim)

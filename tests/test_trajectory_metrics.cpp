@@ -1,16 +1,23 @@
 // Trajectory scoring (eval/): hand-made trajectories with known answers for association, every alignment,
 // ATE and RTE, and the errors on input that cannot be scored.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "eval/eval_error.hpp"
 #include "eval/metrics_report.hpp"
 #include "eval/trajectory_metrics.hpp"
 #include "messages/dataset.hpp"
+#include "sim/scenario.hpp"
+#include "sim/simulation.hpp"
+#include "sim/world.hpp"
 
 namespace coral::eval {
 namespace {
@@ -20,7 +27,9 @@ using Trajectory = std::vector<PoseStamped>;
 
 constexpr double kDeg = M_PI / 180.0;
 
-Eigen::Quaterniond yawQuaternion(double yaw) { return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())); }
+Eigen::Quaterniond yawQuaternion(double yaw) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+}
 
 // A walk on a closed curve with some height, heading along the path, n poses over `duration` s.
 Trajectory loop(std::size_t n, double duration = 60.0) {
@@ -95,6 +104,9 @@ TEST(TrajectoryMetrics, PureOffsetVanishesAfterPosYawAndEqualsTheOffsetWithNone)
   expectAllZero(scoreTrajectory(est, gt), 1e-9);
   const TrajectoryMetrics none = scoreTrajectory(est, gt, withAlignment(Alignment::None));
   EXPECT_NEAR(none.ateTranslation(), offset.norm(), 1e-9);
+  EXPECT_EQ(metricByName(none, "ATE_t"), none.ateTranslation());
+  EXPECT_EQ(metricByName(none, "ATE_z"), none.ateZ());
+  EXPECT_THROW(metricByName(none, "ATE"), EvalError);
   EXPECT_NEAR(none.ateZ(), 1.2, 1e-9);
   EXPECT_NEAR(none.ateRotation(), 0.0, 1e-9);
   // Relative errors do not see a rigid offset whatever the alignment.
@@ -262,6 +274,15 @@ TEST(TrajectoryMetrics, InputThatCannotBeScoredIsAClearError) {
   Trajectory standing = gt;
   for (PoseStamped& p : standing) p.position = Eigen::Vector3d(1.0, 2.0, 0.5);
   EXPECT_NE(message(gt, standing).find("zero path length"), std::string::npos);
+  Trajectory backwards = gt;
+  std::swap(backwards[3], backwards[4]);
+  EXPECT_NE(message(backwards, gt).find("the estimate's time does not increase at pose 5"), std::string::npos);
+  Trajectory diverged = gt;
+  diverged[7].position.x() = NAN;
+  EXPECT_NE(message(diverged, gt).find("the estimate's pose 8 (t 0.700000) is not a finite pose"), std::string::npos);
+  TrajectoryMetricsOptions sim3;
+  sim3.alignment = Alignment::Sim3;
+  EXPECT_THROW(scoreTrajectory(standing, gt, sim3), EvalError);
   EXPECT_THROW(parseAlignment("umeyama"), EvalError);
   EXPECT_EQ(parseAlignment("sim3"), Alignment::Sim3);
 }
@@ -299,6 +320,98 @@ TEST(MetricsReport, EveryOutputNamesTheAlignmentAndTheJsonHasNullForMissingNumbe
   const TrajectoryMetrics sparse = scoreTrajectory(two, two, options);
   EXPECT_EQ(sparse.rte.lengths[0].translation_stats.count, 0u);
   EXPECT_NE(metricsJson(sparse, options, files).find("null"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(TrajectoryMetrics, ScoresASimulatedGroundTruth) {
+  // 6 s of the stairs scenario: the simulator's own 1-kHz ground_truth.tum, read back with msg::readTum.
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "coral_test_trajectory_metrics_sim";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string root = CORAL_SOURCE_DIR;
+  sim::World world(sim::loadScenario(root + "/scenarios/stairs.yaml"), root + "/models/spot_like.xml");
+  sim::Simulation simulation(world);
+  const sim::RunSummary summary = simulation.run(6.0, dir.string());
+  const Trajectory gt = msg::readTum((dir / "ground_truth.tum").string());
+  std::filesystem::remove_all(dir);
+  ASSERT_GT(gt.size(), 5000u);
+
+  // An estimate at the radar's 20 Hz that reads every distance 5 % long, in a world frame turned and moved.
+  Trajectory est;
+  for (std::size_t k = 0; k < gt.size(); k += 50) est.push_back(gt[k]);
+  if (est.back().t != gt.back().t) est.push_back(gt.back());  // so the estimate spans all of the truth
+  const Eigen::Matrix3d R = yawQuaternion(-70.0 * kDeg).toRotationMatrix();
+  est = transformed(est, R, Eigen::Vector3d(4.0, -3.0, 0.2), 1.05);
+
+  const TrajectoryMetrics m = scoreTrajectory(est, gt, withAlignment(Alignment::Sim3));
+  EXPECT_EQ(m.associated_poses, est.size());
+  // The path length is the simulator's own 3-D trunk path (summary.json's distance_walked).
+  EXPECT_NEAR(m.path_length, summary.distance_walked, 1e-9 * summary.distance_walked);
+  EXPECT_NEAR(m.transform.scale, 1.0 / 1.05, 1e-12);
+  expectAllZero(m, 1e-9);
+  // Without the scale, each pair is off by 5 % of its chord |p_gt,j - p_gt,i|; the pairs span L to within
+  // a pose spacing (4 cm) and the trunk's sway and bob make the path a little longer than the chord.
+  const TrajectoryMetrics posyaw = scoreTrajectory(est, gt);
+  std::printf("drift without the scale: %.4f %%\n", posyaw.drift());
+  EXPECT_LT(posyaw.drift(), 5.0);
+  EXPECT_GT(posyaw.drift(), 4.5);
+  EXPECT_NEAR(posyaw.rteRotation(), 0.0, 1e-9);
+  EXPECT_NEAR(posyaw.ateRotation(), 0.0, 1e-9);
+}
+
+// `coral eval` end to end: exit 0 and the three files on good input, exit 2 with a one-line error naming
+// the file and line on bad input, and no overwriting of an earlier result.
+TEST(CoralEval, ExitCodesAndOutputs) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "coral_test_coral_eval";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  auto writeTum = [&](const std::string& name, const Trajectory& tr) {
+    std::ofstream out(dir / name);
+    out.precision(17);
+    for (const PoseStamped& p : tr)
+      out << p.t << ' ' << p.position.x() << ' ' << p.position.y() << ' ' << p.position.z() << ' '
+          << p.orientation.x() << ' ' << p.orientation.y() << ' ' << p.orientation.z() << ' ' << p.orientation.w()
+          << '\n';
+    return (dir / name).string();
+  };
+  const Trajectory gt = loop(400, 40.0);
+  const std::string gt_path = writeTum("gt.tum", gt);
+  const std::string est_path =
+      writeTum("est.tum", transformed(gt, yawQuaternion(0.3).toRotationMatrix(), Eigen::Vector3d(1.0, 2.0, 0.0)));
+  const std::string log = (dir / "log.txt").string();
+  auto coral = [&](const std::string& args) {
+    const int status = std::system((std::string(CORAL_BINARY) + " eval " + args + " > " + log + " 2>&1").c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  auto logText = [&] {
+    std::ifstream in(log);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string json = (dir / "m.json").string(), csv = (dir / "m.csv").string(), errors = (dir / "e.csv").string();
+  ASSERT_EQ(coral(est_path + " " + gt_path + " --json " + json + " --csv " + csv + " --errors " + errors), 0)
+      << logText();
+  EXPECT_NE(logText().find("alignment posyaw; 400 of 400"), std::string::npos) << logText();
+  EXPECT_NE(logText().find("ATE_t 0.0000 m"), std::string::npos) << logText();
+  for (const std::string& f : {json, csv, errors}) EXPECT_TRUE(std::filesystem::exists(f)) << f;
+  // An existing result is kept.
+  EXPECT_EQ(coral(est_path + " " + gt_path + " --json " + json), 2);
+  EXPECT_NE(logText().find("already exists"), std::string::npos) << logText();
+  EXPECT_EQ(coral(est_path + " " + gt_path + " --json " + json + " --force --align none"), 0) << logText();
+  EXPECT_NE(logText().find("alignment none"), std::string::npos) << logText();
+  // Bad input: a broken line, a missing file, an unknown alignment, no overlap.
+  {
+    std::ofstream bad(dir / "bad.tum");
+    bad << "0 0 0 0 0 0 0 1\n0.1 1 0 zero 0 0 0 1\n";
+  }
+  EXPECT_EQ(coral((dir / "bad.tum").string() + " " + gt_path), 2);
+  EXPECT_NE(logText().find("bad.tum:2: field 'tz'"), std::string::npos) << logText();
+  EXPECT_EQ(coral((dir / "missing.tum").string() + " " + gt_path), 2);
+  EXPECT_NE(logText().find("missing.tum"), std::string::npos) << logText();
+  EXPECT_EQ(coral(est_path + " " + gt_path + " --align yawonly"), 2);
+  Trajectory later = gt;
+  for (PoseStamped& p : later) p.t += 1000.0;
+  EXPECT_EQ(coral(writeTum("later.tum", later) + " " + gt_path), 2);
+  EXPECT_NE(logText().find("no overlap in time"), std::string::npos) << logText();
   std::filesystem::remove_all(dir);
 }
 
