@@ -9,6 +9,7 @@ add_library(coral_sim
   route_follower.cpp
   foot_contacts.cpp
   ground_truth.cpp
+  scene_log.cpp
   simulation.cpp
 )
 target_include_directories(coral_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "sim/scene_log.hpp"
+
 namespace coral::sim {
 namespace {
 
@@ -108,7 +110,11 @@ RunSummary Simulation::run(double duration, const std::string& out_dir,
   const mjModel* m = world_.model();
   const mjData* d = world_.data();
   std::optional<GroundTruthWriter> truth;
-  if (!out_dir.empty()) truth.emplace(m, out_dir);
+  std::optional<SceneLog> scene;  // world.mjb and actors.csv, for `coral render`
+  if (!out_dir.empty()) {
+    truth.emplace(m, out_dir);
+    scene.emplace(m, out_dir);
+  }
 
   RunSummary summary;
   summary.scenario = world_.scenario().name;
@@ -126,6 +132,7 @@ RunSummary Simulation::run(double duration, const std::string& out_dir,
     const bool alive = step();
     ++summary.steps;
     if (truth) truth->record(d);
+    if (scene) scene->record(start_.time, d);
     if (observer) observer(world_.data(), start_);
     if (shank_touching_) ++summary.shank_contact_steps;
     const Eigen::Vector3d p(d->xpos + 3 * trunk_body_);
@@ -156,6 +163,7 @@ RunSummary Simulation::run(double duration, const std::string& out_dir,
     }
   }
   if (truth) truth->flush();
+  if (scene) scene->flush();
 
   summary.duration = d->time;
   summary.progress = follower_.progress();
