@@ -26,6 +26,7 @@ add_subdirectory(messages)
 add_subdirectory(sim)
 add_subdirectory(sensors)
 add_subdirectory(estimator)
+add_subdirectory(render)
 add_subdirectory(apps)
 
 enable_testing()

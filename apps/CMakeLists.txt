@@ -3,6 +3,8 @@ add_executable(coral
   coral_main.cpp
   command.cpp
   command_sim.cpp
+  command_render.cpp
 )
 target_include_directories(coral PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(coral PRIVATE coral_sensors coral_sim CLI11::CLI11)
+target_link_libraries(coral PRIVATE coral_render)

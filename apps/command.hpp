@@ -28,5 +28,6 @@ void prepareOutput(const std::filesystem::path& out, bool force);
 std::string defaultOutput(const std::string& name);
 
 Command addSimCommand(CLI::App& app);
+Command addRenderCommand(CLI::App& app);
 
 }  // namespace coral::app

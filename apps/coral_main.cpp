@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   const std::vector<Command> commands = {
       addSimCommand(app),
+      addRenderCommand(app),
   };
   try {
     app.parse(argc, argv);

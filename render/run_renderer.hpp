@@ -1,0 +1,68 @@
+#pragma once
+// Draws a recorded run through MuJoCo's renderer, off-screen: the world as simulated, the robot in its
+// recorded posture (trunk pose from the ground truth, joint angles from the encoders, each holding its last
+// valid value through dropouts), the actors where they were, the ground-truth path and every method's path
+// up to the frame's time (aligned at the first pose, trajectory_alignment.hpp) in fixed colours with a
+// legend, the latest radar scan as points coloured by status (radar_point_status.hpp), and a clock.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/radar_point_status.hpp"
+#include "render/run_recording.hpp"
+
+namespace coral::render {
+
+enum class CameraView {
+  Follow,    // behind and beside the robot, turning with its smoothed heading
+  Overview,  // fixed, looking down on the whole ground-truth path
+};
+
+struct RenderOptions {
+  int width = 640, height = 480;  // px
+  CameraView camera = CameraView::Follow;
+  // Follow camera. 4 m at MuJoCo's 45 deg field of view puts the 1.1 m robot across about a third of the
+  // frame, with the radar's near field (its points within ~5 m) in view ahead of it.
+  double follow_distance = 4.0;     // m from the trunk
+  double follow_elevation = -22.0;  // deg, looking down
+  double follow_azimuth = -35.0;    // deg from the heading: behind, a little to the robot's right
+  double follow_heading_window = 1.5;  // s of heading averaged, so the camera does not sway with the trot
+  double overview_elevation = -60.0;   // deg
+  double path_spacing = 0.05;        // m between the vertices of a drawn path
+  float path_width = 3.0f;           // px (MuJoCo draws paths as GL lines)
+  double radar_point_size = 0.045;   // m, radius of a drawn radar point
+  double radar_hold = 0.1;           // s a scan stays drawn (two frames of the 20 Hz radar)
+  int max_geoms = 60000;             // MuJoCo scene capacity: the world plus every path segment
+  // Software rendering pays for every texel: world.xml asks a 4096-px shadow map and 4x multisampling for a
+  // screen, ~3x the cost of these (bench/bench_render.cpp: 2x multisampling alone triples a frame's time).
+  int shadow_size = 1024;            // px, the shadow map's side (0: no shadows)
+  int multisamples = 0;              // anti-aliasing samples of the off-screen buffer
+};
+
+class RunRenderer {
+ public:
+  // Loads the run's world (world.mjb; or world.xml with `robot_mjcf`, whose trail height fields then draw
+  // flat) and makes the OSMesa context current on this thread. Throws std::runtime_error / DatasetError.
+  RunRenderer(const RunRecording& run, const std::string& robot_mjcf, RenderOptions options = {});
+  ~RunRenderer();
+  RunRenderer(const RunRenderer&) = delete;
+  RunRenderer& operator=(const RunRenderer&) = delete;
+
+  // Renders the instant t into rgb (width * height * 3 bytes, rows top to bottom).
+  void render(double t, std::vector<std::uint8_t>& rgb);
+
+  double startTime() const;  // the ground truth's span
+  double endTime() const;
+  const RenderOptions& options() const { return options_; }
+  // What the frames are missing for lack of a file (e.g. "world.mjb missing: ..."), one note per line.
+  const std::vector<std::string>& notes() const { return notes_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  RenderOptions options_;
+  std::vector<std::string> notes_;
+};
+
+}  // namespace coral::render

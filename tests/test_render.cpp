@@ -1,0 +1,169 @@
+// coral render's pieces on a run simulated here: a short clip rendered headless (OSMesa) and encoded
+// (ffmpeg), then decoded back and checked: H.264, the expected frame count and size, frames not blank and
+// changing over time. Plus the run folder's bad inputs, each a clear error naming its file.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+
+#include "render/run_renderer.hpp"
+#include "render/trajectory_alignment.hpp"
+#include "render/video_writer.hpp"
+#include "sensors/sensor_suite.hpp"
+#include "sim/scenario.hpp"
+#include "sim/simulation.hpp"
+#include "sim/world.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace coral;
+
+const std::string kRoot = CORAL_SOURCE_DIR;
+const std::string kRobot = kRoot + "/models/spot_like.xml";
+
+// Runs a command and returns what it wrote to stdout.
+std::string capture(const std::string& command) {
+  std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return out;
+  char buffer[1 << 16];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0;) out.append(buffer, n);
+  pclose(pipe);
+  return out;
+}
+
+class RenderTest : public ::testing::Test {
+ protected:
+  // 3 s of the actors scenario (parked cars, a pedestrian coming towards the robot) and one estimate,
+  // the ground truth at 20 Hz with a sideways drift of 0.1 m/s, as estimates/coral.tum.
+  static void SetUpTestSuite() {
+    dir_ = (fs::temp_directory_path() / ("coral_render_" + std::to_string(::getpid()))).string();
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    sim::Scenario scenario = sim::loadScenario(kRoot + "/scenarios/actors.yaml");
+    scenario.duration = 3.0;
+    sim::World world(scenario, kRobot);
+    sim::Simulation simulation(world);
+    sensors::SensorSuite suite(world, sensors::sensorOptions(scenario), dir_, kRoot + "/models/spot_like.urdf");
+    simulation.run(scenario.duration, dir_, {}, [&](mjData* d, const sim::StepStart& s) { suite.observe(d, s); });
+    suite.flush();
+    const std::vector<msg::PoseStamped> truth = msg::readTum(dir_ + "/ground_truth.tum");
+    fs::create_directories(dir_ + "/estimates");
+    std::ofstream est(dir_ + "/estimates/coral.tum");
+    for (std::size_t i = 0; i < truth.size(); i += 50) {
+      const msg::PoseStamped& p = truth[i];
+      est << p.t << ' ' << p.position.x() - truth[0].position.x() << ' '
+          << p.position.y() - truth[0].position.y() + 0.1 * p.t << ' ' << p.position.z() - truth[0].position.z()
+          << " 0 0 0 1\n";
+    }
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+
+  static std::string dir_;
+};
+std::string RenderTest::dir_;
+
+TEST_F(RenderTest, ClipDecodesWithTheExpectedFramesAndChangesOverTime) {
+  const render::RunRecording run = render::readRunRecording(dir_);
+  ASSERT_EQ(run.estimates.size(), 1u);
+  render::RenderOptions options;
+  options.width = 320, options.height = 240;
+  render::RunRenderer renderer(run, kRobot, options);
+  EXPECT_TRUE(renderer.notes().empty()) << renderer.notes().front();
+  const std::string video = dir_ + "/clip.mp4";
+  render::VideoOptions vo;
+  vo.fps = 10.0;
+  render::VideoWriter writer(video, 320, 240, vo);
+  std::vector<std::uint8_t> rgb;
+  const int frames = 15;  // 1.5 s at 10 fps
+  for (int k = 0; k < frames; ++k) {
+    renderer.render(1.0 + k / vo.fps, rgb);
+    writer.write(rgb);
+  }
+  writer.finish();
+
+  EXPECT_EQ(capture("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                    "stream=codec_name,width,height,nb_read_frames -of csv=p=0 '" + video + "'"),
+            "h264,320,240," + std::to_string(frames) + "\n");
+  const std::string raw = capture("ffmpeg -v error -i '" + video + "' -f rawvideo -pix_fmt rgb24 -");
+  const std::size_t frame_bytes = 320 * 240 * 3;
+  ASSERT_EQ(raw.size(), frames * frame_bytes);
+  auto pixel = [&](int frame, std::size_t i) { return static_cast<unsigned char>(raw[frame * frame_bytes + i]); };
+  for (int f = 0; f < frames; ++f) {  // not blank: a spread of brightness across the frame
+    double sum = 0, sum_sq = 0;
+    for (std::size_t i = 0; i < frame_bytes; ++i) sum += pixel(f, i), sum_sq += pixel(f, i) * double(pixel(f, i));
+    const double mean = sum / frame_bytes;
+    EXPECT_GT(std::sqrt(sum_sq / frame_bytes - mean * mean), 20.0) << "frame " << f;
+  }
+  auto meanDifference = [&](int f, int g) {
+    double diff = 0;
+    for (std::size_t i = 0; i < frame_bytes; ++i) diff += std::abs(pixel(f, i) - pixel(g, i));
+    return diff / frame_bytes;
+  };
+  for (int f = 1; f < frames; ++f) EXPECT_GT(meanDifference(f - 1, f), 0.1) << "frame " << f;  // the clock at least
+  EXPECT_GT(meanDifference(0, frames - 1), 2.0);  // 1.4 s on: the robot walked, the camera followed, points moved
+}
+
+TEST_F(RenderTest, SameInstantSamePixelsWhateverCameFirst) {
+  const render::RunRecording run = render::readRunRecording(dir_);
+  render::RenderOptions options;
+  options.width = 160, options.height = 120;
+  options.camera = render::CameraView::Overview;
+  render::RunRenderer renderer(run, kRobot, options);
+  std::vector<std::uint8_t> a, b, other;
+  renderer.render(2.0, a);
+  renderer.render(0.5, other);
+  renderer.render(2.0, b);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, other);
+  const std::string png = dir_ + "/still.png";
+  render::writePng(png, 160, 120, a);
+  std::ifstream in(png, std::ios::binary);
+  char signature[8] = {};
+  in.read(signature, 8);
+  EXPECT_EQ(std::string(signature, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+}
+
+TEST_F(RenderTest, EstimatesAreDrawnAlignedAtTheirFirstPose) {
+  const render::RunRecording run = render::readRunRecording(dir_);
+  const auto aligned = render::alignAtFirstPose(run.estimates[0].poses, run.dataset.ground_truth);
+  const msg::PoseStamped truth0 = render::poseAt(run.dataset.ground_truth, aligned.front().t);
+  EXPECT_LT((aligned.front().position - truth0.position).norm(), 1e-9);
+  // The synthetic drift is 0.1 m/s sideways in the world frame (the route runs along x, yaw ~0).
+  const msg::PoseStamped last = aligned.back();
+  const msg::PoseStamped truth = render::poseAt(run.dataset.ground_truth, last.t);
+  EXPECT_NEAR(last.position.y() - truth.position.y(), 0.1 * last.t, 0.02);
+}
+
+TEST_F(RenderTest, MissingRunFolderOrTrajectoryIsAClearError) {
+  try {
+    render::readRunRecording(dir_ + "/nowhere");
+    FAIL() << "no error";
+  } catch (const msg::DatasetError& e) {
+    EXPECT_NE(std::string(e.what()).find("nowhere: no such run folder"), std::string::npos) << e.what();
+  }
+  const std::string copy = dir_ + "_no_truth";
+  fs::remove_all(copy);
+  fs::copy(dir_, copy, fs::copy_options::recursive);
+  fs::remove(copy + "/ground_truth.tum");
+  try {
+    render::readRunRecording(copy);
+    FAIL() << "no error";
+  } catch (const msg::DatasetError& e) {
+    EXPECT_NE(std::string(e.what()).find("ground_truth.tum: missing"), std::string::npos) << e.what();
+  }
+  fs::copy_file(dir_ + "/ground_truth.tum", copy + "/ground_truth.tum");
+  { std::ofstream(copy + "/actors.csv", std::ios::app) << "9,1,2\n"; }
+  try {
+    render::readRunRecording(copy);
+    FAIL() << "no error";
+  } catch (const msg::DatasetError& e) {
+    EXPECT_NE(std::string(e.what()).find("actors.csv:"), std::string::npos) << e.what();
+  }
+  fs::remove_all(copy);
+}
+
+}  // namespace
