@@ -54,7 +54,7 @@ void renderFrames(benchmark::State& state) {
   render::RenderOptions options;
   options.width = static_cast<int>(state.range(0));
   options.height = static_cast<int>(state.range(1));
-  options.shadow_size = static_cast<int>(state.range(2));
+  options.shadows = state.range(2) != 0;
   options.multisamples = static_cast<int>(state.range(3));
   render::RunRenderer renderer(recording(), kRoot + "/models/spot_like.xml", options);
   std::vector<std::uint8_t> rgb;
@@ -69,15 +69,15 @@ void renderFrames(benchmark::State& state) {
 
 }  // namespace
 
-// width, height, shadow map px, multisamples: the defaults (1024, 0), then without shadows, then with 2x
-// multisampling, then as world.xml asks for a screen (4096, 4).
+// width, height, shadows, multisamples: the defaults (shadows, no multisampling), then without shadows,
+// then with 2x and 4x multisampling (world.xml's own setting, for a screen).
 BENCHMARK(renderFrames)
-    ->Args({640, 480, 1024, 0})
-    ->Args({1280, 720, 1024, 0})
+    ->Args({640, 480, 1, 0})
+    ->Args({1280, 720, 1, 0})
     ->Args({640, 480, 0, 0})
     ->Args({1280, 720, 0, 0})
-    ->Args({640, 480, 1024, 2})
-    ->Args({640, 480, 4096, 4})
+    ->Args({640, 480, 1, 2})
+    ->Args({640, 480, 1, 4})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
 

@@ -22,6 +22,6 @@ Colour methodColour(const std::string& method, int index);
 inline constexpr Colour kRadarInlierColour{0.15f, 0.9f, 0.2f};      // kept by the decoupled RANSAC
 inline constexpr Colour kRadarOutlierColour{1.0f, 0.85f, 0.1f};     // rejected by it, static
 inline constexpr Colour kRadarDynamicColour{1.0f, 0.2f, 0.9f};      // on a moving actor
-inline constexpr Colour kRadarElevationColour{0.05f, 0.05f, 0.05f};  // elevation measured wrong
+inline constexpr Colour kRadarElevationColour{0.1f, 0.95f, 1.0f};  // elevation measured wrong
 
 }  // namespace coral::render

@@ -211,7 +211,6 @@ RunRenderer::RunRenderer(const RunRecording& run, const std::string& robot_mjcf,
   s.overview_distance = 0.5 * extent / std::tan(0.5 * s.model->vis.global.fovy * kDeg) / std::cos(
       (90.0 + options_.overview_elevation) * kDeg);
 
-  s.model->vis.quality.shadowsize = std::max(1, options_.shadow_size);
   s.model->vis.quality.offsamples = std::max(0, options_.multisamples);
   s.context = std::make_unique<OffscreenContext>(s.model, options_.width, options_.height);
   mjv_defaultScene(&s.scene);
@@ -319,7 +318,7 @@ void RunRenderer::render(double t, std::vector<std::uint8_t>& rgb) {
   s.pose(t);
   s.place(t, options_);
   mjv_updateScene(s.model, s.data, &s.option, nullptr, &s.camera, mjCAT_ALL, &s.scene);
-  s.scene.flags[mjRND_SHADOW] = options_.shadow_size > 0;
+  s.scene.flags[mjRND_SHADOW] = options_.shadows;
   s.decorate(t, options_);
   mjrContext& con = s.context->mjr();
   const mjrRect viewport = s.context->viewport();

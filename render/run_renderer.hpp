@@ -34,10 +34,11 @@ struct RenderOptions {
   double radar_point_size = 0.045;   // m, radius of a drawn radar point
   double radar_hold = 0.1;           // s a scan stays drawn (two frames of the 20 Hz radar)
   int max_geoms = 60000;             // MuJoCo scene capacity: the world plus every path segment
-  // Software rendering pays for every texel: world.xml asks a 4096-px shadow map and 4x multisampling for a
-  // screen, ~3x the cost of these (bench/bench_render.cpp: 2x multisampling alone triples a frame's time).
-  int shadow_size = 1024;            // px, the shadow map's side (0: no shadows)
-  int multisamples = 0;              // anti-aliasing samples of the off-screen buffer
+  // Software rendering pays per sample: 2x multisampling triples a frame's time, while the size of the
+  // shadow map hardly matters (world.xml's 4096 px keeps the ground free of shadow acne, which at 1024 px
+  // speckles it like radar points). bench/bench_render.cpp measures both.
+  bool shadows = true;
+  int multisamples = 0;  // anti-aliasing samples of the off-screen buffer
 };
 
 class RunRenderer {
