@@ -4,6 +4,7 @@ add_executable(coral
   command.cpp
   command_sim.cpp
   command_render.cpp
+  command_plot.cpp
 )
 target_include_directories(coral PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(coral PRIVATE coral_sensors coral_sim CLI11::CLI11)

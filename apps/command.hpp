@@ -29,5 +29,6 @@ std::string defaultOutput(const std::string& name);
 
 Command addSimCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
+Command addPlotCommand(CLI::App& app);
 
 }  // namespace coral::app

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {
       addSimCommand(app),
       addRenderCommand(app),
+      addPlotCommand(app),
   };
   try {
     app.parse(argc, argv);

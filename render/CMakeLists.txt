@@ -11,6 +11,7 @@ add_library(coral_render
   radar_point_status.cpp
   run_renderer.cpp
   video_writer.cpp
+  trajectory_plots.cpp
 )
 target_include_directories(coral_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(coral_render PUBLIC coral_messages coral_estimator mujoco::mujoco Eigen3::Eigen PkgConfig::OSMESA)

@@ -17,6 +17,7 @@ packages=(
   libgtest-dev libgmock-dev         # tests (CTest + GoogleTest)
   libbenchmark-dev                  # benchmarks (Google Benchmark)
   libosmesa6-dev ffmpeg             # off-screen rendering and video encoding
+  gnuplot-nox                       # trajectory and error plots (PNG, SVG) of coral plot and the reports
 )
 
 missing=()

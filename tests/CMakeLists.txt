@@ -22,3 +22,4 @@ coral_test(test_radar coral_sensors)
 coral_test(test_radar_ego_velocity coral_estimator)
 # Off-screen rendering, video and plots (render/): a short run simulated in the test, then rendered.
 coral_test(test_render coral_render coral_sensors coral_sim)
+coral_test(test_plots coral_render)

@@ -1,0 +1,67 @@
+// coral plot: a run folder's ground truth and estimates/<method>.tum -> top-down and side views and the
+// position error over time, as PNG and SVG (gnuplot).
+#include <cstdio>
+#include <iostream>
+
+#include "apps/command.hpp"
+#include "render/trajectory_alignment.hpp"
+#include "render/trajectory_plots.hpp"
+
+namespace fs = std::filesystem;
+
+namespace coral::app {
+namespace {
+
+struct PlotArgs {
+  std::string run, out;
+  int width = 900, height = 700;
+  bool force = false;
+};
+
+int runPlot(const PlotArgs& a) {
+  if (!fs::is_directory(a.run))
+    throw msg::DatasetError(a.run, 0, "", "no such run folder (write one with `coral sim SCENARIO --out DIR`)");
+  const std::string truth_path = (fs::path(a.run) / "ground_truth.tum").string();
+  if (!fs::exists(truth_path))
+    throw msg::DatasetError(truth_path, 0, "", "missing: a run folder needs its ground-truth trajectory");
+  const std::vector<msg::PoseStamped> truth = msg::readTum(truth_path);
+  if (truth.empty()) throw msg::DatasetError(truth_path, 0, "", "the ground-truth trajectory has no poses");
+  std::vector<render::NamedTrajectory> estimates = render::readEstimates(a.run);
+  for (render::NamedTrajectory& e : estimates) e.poses = render::alignAtFirstPose(e.poses, truth);
+
+  const std::string out = a.out.empty() ? (fs::path(a.run) / "plots").string() : a.out;
+  prepareOutput(out, a.force);
+  render::PlotOptions options;
+  options.width = a.width, options.height = a.height;
+  options.title = fs::path(a.run).filename().string();
+  if (options.title.empty()) options.title = fs::path(a.run).parent_path().filename().string();
+  std::vector<std::string> written =
+      render::plotTrajectories((fs::path(out) / "trajectories").string(), truth, estimates,
+                               estimates.empty() ? "" : "estimates aligned at first pose", options);
+  if (estimates.empty()) {
+    std::cerr << "note: " << a.run << " has no estimates/<method>.tum: the plots show the ground truth alone\n";
+  } else {
+    std::vector<render::ErrorSeries> errors;
+    for (const render::NamedTrajectory& e : estimates) errors.push_back(render::positionErrorOverTime(e, truth));
+    for (const std::string& f : render::plotErrorOverTime((fs::path(out) / "position_error").string(), errors,
+                                                          "position error, aligned at first pose (m)", options))
+      written.push_back(f);
+  }
+  for (const std::string& f : written) std::printf("wrote %s\n", f.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command addPlotCommand(CLI::App& app) {
+  auto* cli = app.add_subcommand("plot", "plot a run's ground truth and estimates (top, side, error over time) as PNG and SVG");
+  auto args = std::make_shared<PlotArgs>();
+  cli->add_option("run", args->run, "run folder (ground_truth.tum, estimates/<method>.tum)")->required();
+  cli->add_option("--out", args->out, "output folder, new or empty (default: RUN/plots)");
+  cli->add_option("--width", args->width, "image width (px)")->check(CLI::Range(200, 8192));
+  cli->add_option("--height", args->height, "image height (px)")->check(CLI::Range(200, 8192));
+  cli->add_flag("--force", args->force, "write into a folder that already holds results");
+  return {cli, [args] { return runPlot(*args); }};
+}
+
+}  // namespace coral::app
