@@ -29,6 +29,10 @@ bool isPng(const std::string& path) {
 }
 
 int runRender(const RenderArgs& a) {
+  if (!fs::is_directory(a.run))
+    throw msg::DatasetError(a.run, 0, "", "no such run folder (write one with `coral sim SCENARIO --out DIR`)");
+  if (a.width % 2 || a.height % 2)
+    throw std::runtime_error("--width and --height must be even (H.264 video in yuv420p)");
   const std::string out = a.out.empty() ? (fs::path(a.run) / "video.mp4").string() : a.out;
   if (fs::exists(out) && !a.force)
     throw std::runtime_error("--out '" + out + "' already exists; choose another file or pass --force");

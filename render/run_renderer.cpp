@@ -13,6 +13,7 @@
 #include "render/method_style.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/trajectory_alignment.hpp"
+#include "sim/geom_groups.hpp"
 
 namespace fs = std::filesystem;
 
@@ -216,7 +217,7 @@ RunRenderer::RunRenderer(const RunRecording& run, const std::string& robot_mjcf,
   mjv_defaultScene(&s.scene);
   mjv_makeScene(s.model, &s.scene, options_.max_geoms);
   mjv_defaultOption(&s.option);
-  s.option.geomgroup[3] = 1;  // the actors (sim/geom_groups.hpp: kActorGroup)
+  s.option.geomgroup[sim::kActorGroup] = 1;  // hidden by MuJoCo's default options
   mjv_defaultCamera(&s.camera);
   s.camera.type = mjCAMERA_FREE;
 }
@@ -281,9 +282,17 @@ void RunRenderer::Impl::place(double t, const RenderOptions& o) {
     heading += Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
   }
   for (int i = 0; i < 3; ++i) camera.lookat[i] = lookat[i];
-  camera.distance = o.follow_distance;
   camera.azimuth = std::atan2(heading.y(), heading.x()) / kDeg + o.follow_azimuth;
   camera.elevation = o.follow_elevation;
+  // Terrain or walls between the robot and the camera (behind it on a descent, in a narrow passage): the
+  // camera moves in to just before them, as a game camera does, instead of showing a solid's inside.
+  const double az = camera.azimuth * kDeg, el = camera.elevation * kDeg;
+  const mjtNum back[3] = {-std::cos(el) * std::cos(az), -std::cos(el) * std::sin(az), -std::sin(el)};
+  mjtByte groups[mjNGROUP] = {};
+  groups[sim::kTerrainGroup] = groups[sim::kSurroundingsGroup] = 1;
+  int geom = -1;
+  const mjtNum hit = mj_ray(model, data, camera.lookat, back, groups, 1, -1, &geom);
+  camera.distance = hit >= 0 ? std::clamp(hit - 0.3, 0.5, o.follow_distance) : o.follow_distance;
 }
 
 // Paths up to t, each method's current position, and the latest radar scan.
