@@ -19,8 +19,6 @@ class OffscreenContext {
   OffscreenContext(const OffscreenContext&) = delete;
   OffscreenContext& operator=(const OffscreenContext&) = delete;
 
-  int width() const { return width_; }
-  int height() const { return height_; }
   mjrContext& mjr() { return mjr_; }
   mjrRect viewport() const { return {0, 0, width_, height_}; }
   // The offscreen buffer as RGB bytes, rows top to bottom (OpenGL gives them bottom-up).

@@ -55,7 +55,6 @@ class RunRenderer {
 
   double startTime() const;  // the ground truth's span
   double endTime() const;
-  const RenderOptions& options() const { return options_; }
   // What the frames are missing for lack of a file (e.g. "world.mjb missing: ..."), one note per line.
   const std::vector<std::string>& notes() const { return notes_; }
 

@@ -32,7 +32,6 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, VideoOp
 void VideoWriter::write(const std::vector<std::uint8_t>& rgb) {
   if (rgb.size() != frame_bytes_) throw std::runtime_error("frame of the wrong size for the video");
   ffmpeg_->write(rgb.data(), rgb.size());
-  ++frames_;
 }
 
 void VideoWriter::finish() { ffmpeg_->finish(); }

@@ -24,12 +24,10 @@ class VideoWriter {
   VideoWriter(const std::string& path, int width, int height, VideoOptions options = {});
   void write(const std::vector<std::uint8_t>& rgb);  // one frame, width * height * 3 bytes, top row first
   void finish();                                     // throws std::runtime_error with ffmpeg's message
-  long frames() const { return frames_; }
 
  private:
   std::unique_ptr<PipeProcess> ffmpeg_;
   std::size_t frame_bytes_;
-  long frames_ = 0;
 };
 
 // Writes one RGB image (rows top to bottom) as a PNG through ffmpeg. Throws std::runtime_error.
