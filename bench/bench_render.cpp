@@ -2,7 +2,7 @@
 // the rasteriser held to the calling thread by LP_NUM_THREADS=0) and reading it back, at 640x480 and
 // 1280x720 (ffmpeg's encoding runs in its own process, beside it). The run is 3 s of the actors scenario
 // simulated at start-up. Times are CPU time of the process (the machine is shared).
-// Run: build-render/bench/bench_render --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+// Run: build/bench/bench_render --benchmark_min_time=2   (a few seconds per size: frames take 30-200 ms)
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
