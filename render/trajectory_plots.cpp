@@ -50,7 +50,7 @@ std::vector<std::string> draw(const std::string& stem, const std::string& setup,
   const std::string size = std::to_string(o.width) + "," + std::to_string(o.height);
   std::string script = setup;
   if (!o.title.empty()) script += "set title " + quoted(o.title) + "\n";
-  script += "set grid\nset key below box opaque\n";
+  script += "set grid\nset key outside top center horizontal box opaque\n";
   if (!key_title.empty()) script += "set key title " + quoted(key_title) + "\n";
   script += "set terminal pngcairo noenhanced size " + size + " font 'Sans,11'\nset output " + quoted(stem + ".png") +
             "\n" + plot + "\n";
