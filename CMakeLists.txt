@@ -29,6 +29,7 @@ add_subdirectory(sim)
 add_subdirectory(sensors)
 add_subdirectory(estimator)
 add_subdirectory(eval)
+add_subdirectory(render)
 add_subdirectory(experiments)
 add_subdirectory(apps)
 

@@ -6,6 +6,8 @@ add_executable(coral
   command_frontends.cpp
   command_estimate.cpp
   command_eval.cpp
+  command_render.cpp
+  command_plot.cpp
 )
 target_include_directories(coral PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(coral PRIVATE coral_experiments coral_eval CLI11::CLI11)
+target_link_libraries(coral PRIVATE coral_experiments coral_eval coral_render CLI11::CLI11)

@@ -31,5 +31,7 @@ Command addSimCommand(CLI::App& app);
 Command addFrontendsCommand(CLI::App& app);
 Command addEstimateCommand(CLI::App& app);
 Command addEvalCommand(CLI::App& app);
+Command addRenderCommand(CLI::App& app);
+Command addPlotCommand(CLI::App& app);
 
 }  // namespace coral::app

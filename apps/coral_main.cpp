@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
       addFrontendsCommand(app),
       addEstimateCommand(app),
       addEvalCommand(app),
+      addRenderCommand(app),
+      addPlotCommand(app),
   };
   try {
     app.parse(argc, argv);

@@ -31,3 +31,6 @@ coral_test(test_leg_kinematics coral_estimator coral_sensors coral_sim)
 coral_test(test_leg_velocity coral_estimator coral_sensors coral_sim)
 coral_test(test_attitude_filter coral_estimator coral_sensors coral_sim)
 coral_test(test_ekf_rio coral_estimator coral_sensors coral_sim)
+# Off-screen rendering, video and plots (render/): a short run simulated in the test, then rendered.
+coral_test(test_render coral_render coral_sensors coral_sim)
+coral_test(test_plots coral_render)
