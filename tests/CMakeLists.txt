@@ -22,3 +22,5 @@ coral_test(test_radar coral_sensors)
 coral_test(test_radar_ego_velocity coral_estimator)
 coral_test(test_odometry_factors coral_estimator)
 coral_test(test_sliding_window_odometry coral_estimator)
+# The paper's six sequences (routes against Table I) and the stress scenarios (walked to the end).
+coral_test(test_sequences coral_sim)

@@ -1,0 +1,26 @@
+# Stress: soft ground. Flat 3 m, then a soft patch (mud, grass: MuJoCo's soft contact, solref 0.05 1)
+# over 4 m of flat ground, an 8-degree slope up, 2 m of top and 2 m of the slope down; then dry ground
+# down to the end. The feet sink in and the stance legs are no longer rigid, which biases leg odometry.
+name: soft
+seed: 25
+duration: 35
+speed: 0.85
+route:
+  width: 2.0
+  segments:
+    - straight: {length: 3}
+    - straight: {length: 4}
+    - ramp: {length: 5, grade: 8}
+    - straight: {length: 3}
+    - ramp: {length: 5, grade: -8}
+    - straight: {length: 4}
+ground:
+  patches:
+    - {from: 3, to: 16, soft: true}
+surroundings:
+  - tree: {s: 2.0, offset: 2.3, radius: 0.15, height: 5.0, crown: 1.2}
+  - tree: {s: 6.0, offset: -2.5, radius: 0.2, height: 6.0, crown: 1.4}
+  - tree: {s: 10.0, offset: 2.6, radius: 0.15, height: 5.0, crown: 1.2}
+  - tree: {s: 14.0, offset: -2.4, radius: 0.18, height: 5.5, crown: 1.3}
+  - pillar: {s: 18.0, offset: 2.0, radius: 0.25, height: 3.0}
+  - wall: {from: 17.0, to: 23.5, offset: -2.0, height: 2.0}
