@@ -1,6 +1,9 @@
-# Stress: radar clutter. Ten steps up, a landing, ten steps down, a gentle slope down and flat; three
+# Stress: radar clutter. Ten steps up, a landing, eight steps down, a gentle slope down and flat; three
 # bursts of false alarms and near clutter (15 times the usual rate: rain, spray, a metal fence's
 # multipath) on the stairs up, the stairs down and the slope.
+# Measured (coral sim, seed 23): walked 22.7 m in 28.4 s, elevation range 1.61 m, shank contact in
+# 0 steps, did not fall. Radar: clutter and false alarms make 52-66 % of the points in the bursts (scans
+# hit the 100-point cap) against 19 % outside them.
 name: clutter
 seed: 23
 duration: 35

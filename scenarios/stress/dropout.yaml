@@ -1,6 +1,8 @@
 # Stress: radar dropout. Ten steps up (0.16 m rise), a landing, a 12-degree slope down, flat; the radar
 # delivers empty scans for 6 s (t 5-11 s) while the robot climbs the stairs, so odometry has only the
 # legs and the IMU where the height changes fastest.
+# Measured (coral sim, seed 22): walked 24.1 m in 30.2 s, elevation range 1.61 m, shank contact in
+# 0 steps, did not fall. Radar: 121 empty scans, all in the window.
 name: dropout
 seed: 22
 duration: 35

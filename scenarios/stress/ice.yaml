@@ -3,6 +3,8 @@
 # 0.15 and the robot keeps walking; at 0.1 this trot falls on the flat patch within 3 s.
 # Measured (feet.csv, stance feet = normal force > 20 N): mean horizontal stance-foot speed 0.18 m/s on
 # the flat ice and 0.56 m/s on the icy slope, against 0.05 m/s on dry ground (the sphere's rolling).
+# Measured (coral sim, seed 24): walked 30.2 m in 37.9 s, elevation range 0.53 m, shank contact in
+# 0 steps, did not fall.
 name: ice
 seed: 24
 duration: 40

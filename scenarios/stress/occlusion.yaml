@@ -2,6 +2,9 @@
 # robot crosses the top (t 13-21 s) a bus (12 x 2.5 x 3 m) drives across its way 3 m ahead of it, filling
 # the radar's view for several seconds (the radar_occlusion fault: the bus takes the window to drive 30 m
 # across). The slope either side makes height matter to odometry that loses the radar.
+# Measured (coral sim, seed 21): walked 28.4 m in 35.6 s, elevation range 1.28 m, shank contact in
+# 0 steps, did not fall. Radar: during the window 48 % of the radar points are on the bus, which fills
+# more than half of 54 of 119 scans.
 name: occlusion
 seed: 21
 duration: 40
