@@ -60,7 +60,7 @@ constexpr TableRow kTableI[] = {
     {"trail", 230.10, 11.37, 253.36},  {"garage", 138.52, 0.0, 161.68},  {"building", 252.86, 8.26, 291.89},
 };
 constexpr double kLengthTolerance = 0.10, kDurationTolerance = 0.10, kElevationTolerance = 0.15;
-constexpr double kFlat = 0.05;   // m: what "no elevation change" allows (trail roughness aside, none)
+constexpr double kFlat = 0.05;   // m: what the table's "-" (no elevation change) allows
 constexpr double kSample = 0.02; // m of arc length between route samples
 
 // Elevation range of the route's centre-line surface, and the walking time its segment speeds command

@@ -7,13 +7,13 @@
 # Close passes (the paper's radar-drift case): cars driving the garage aisle 2.2 m beside the robot
 # (towards it at the start, from behind it at the end), cars on the service road 3 m to the right,
 # pedestrians 1.2-1.4 m beside the robot in the garage and outside.
-# Measured (coral sim, seed 15): walked 139.6 m in 160.5 s (0.877 m/s), elevation range 0.01 m, ends
-# 0.04 m from its start, shank contact in 0 of 160494 steps, did not fall. Close passes the radar saw
-# (actor points nearer than 4 m, episodes): 22 (cars 17, pedestrians 5).
+# Measured (coral sim, seed 15): walked 139.6 m in 164.1 s (0.857 m/s), elevation range 0.01 m, ends
+# 0.04 m from its start, shank contact in 0 of 164117 steps, did not fall. Close passes the radar saw
+# (actor points nearer than 4 m, episodes): 23 (cars 18, pedestrians 5).
 name: Garage
 seed: 15
 duration: 185
-speed: 0.88
+speed: 0.86
 route:
   width: 2.0
   segments:
