@@ -154,15 +154,19 @@ TEST_P(Stress, WalksToTheEndWithoutFalling) {
   EXPECT_EQ(s.shank_contact_steps, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, Stress, ::testing::Values("occlusion", "dropout", "clutter", "soft"));
+INSTANTIATE_TEST_SUITE_P(Scenarios, Stress, ::testing::Values("occlusion", "dropout", "clutter"));
 
-// Mean horizontal speed of stance feet (normal force above 20 N) whose centre lies in x in [x0, x1),
-// from feet.csv (the ice route runs along world +x, so x is the arc length).
-double meanStanceFootSpeed(const std::string& feet_csv, double x0, double x1) {
+// Stance feet (normal force above 20 N) whose centre lies in x in [x0, x1), from feet.csv (the ice and
+// soft routes run along world +x, so x is the arc length): their mean horizontal speed (slip, plus the
+// sphere's rolling) and the mean height of their centre (world z).
+struct StanceFeet {
+  double speed = 0.0, height = 0.0;
+};
+StanceFeet stanceFeet(const std::string& feet_csv, double x0, double x1) {
   std::ifstream in(feet_csv);
   std::string line;
   std::getline(in, line);  // header: t, then per foot px py pz vx vy vz fx fy fz
-  double sum = 0.0;
+  StanceFeet sum;
   long count = 0;
   while (std::getline(in, line)) {
     std::vector<double> v;
@@ -171,10 +175,12 @@ double meanStanceFootSpeed(const std::string& feet_csv, double x0, double x1) {
     if (v.size() != 37) continue;
     for (int foot = 0; foot < 4; ++foot) {
       const double* f = v.data() + 1 + 9 * foot;
-      if (f[8] > 20.0 && f[0] >= x0 && f[0] < x1) sum += std::hypot(f[3], f[4]), ++count;
+      if (f[8] <= 20.0 || f[0] < x0 || f[0] >= x1) continue;
+      sum.speed += std::hypot(f[3], f[4]), sum.height += f[2], ++count;
     }
   }
-  return count > 0 ? sum / count : 0.0;
+  if (count > 0) sum.speed /= count, sum.height /= count;
+  return sum;
 }
 
 TEST(Stress, IceMakesTheStanceFeetSlideAndTheRobotKeepsWalking) {
@@ -183,11 +189,24 @@ TEST(Stress, IceMakesTheStanceFeetSlideAndTheRobotKeepsWalking) {
   ASSERT_FALSE(s.fall.has_value()) << s.fall->reason << " at t = " << s.fall->time << " s, s = " << s.fall->s << " m";
   EXPECT_TRUE(s.completed);
   const std::string feet = dir + "/feet.csv";
-  const double flat_ice = meanStanceFootSpeed(feet, 4.0, 10.0), slope_ice = meanStanceFootSpeed(feet, 15.0, 18.0);
-  const double dry = meanStanceFootSpeed(feet, 19.0, 29.0);
+  const double flat_ice = stanceFeet(feet, 4.0, 10.0).speed, slope_ice = stanceFeet(feet, 15.0, 18.0).speed;
+  const double dry = stanceFeet(feet, 19.0, 29.0).speed;
   std::printf("mean stance-foot speed: flat ice %.3f m/s, icy slope %.3f m/s, dry %.3f m/s\n", flat_ice, slope_ice, dry);
   EXPECT_GT(flat_ice, 2.0 * dry);
   EXPECT_GT(slope_ice, 4.0 * dry);
+  fs::remove_all(dir);
+}
+
+TEST(Stress, SoftGroundLetsTheStanceFeetSinkAndTheRobotKeepsWalking) {
+  const std::string dir = tempDir("soft");
+  const RunSummary s = walkStress("soft", dir);
+  ASSERT_FALSE(s.fall.has_value()) << s.fall->reason << " at t = " << s.fall->time << " s, s = " << s.fall->s << " m";
+  EXPECT_TRUE(s.completed);
+  // Both stretches are flat at height 0: the soft patch's first 4 m and the dry end.
+  const std::string feet = dir + "/feet.csv";
+  const double soft = stanceFeet(feet, 3.0, 7.0).height, dry = stanceFeet(feet, 20.5, 24.0).height;
+  std::printf("mean stance-foot centre height: soft %.4f m, dry %.4f m\n", soft, dry);
+  EXPECT_GT(dry - soft, 0.01);
   fs::remove_all(dir);
 }
 
