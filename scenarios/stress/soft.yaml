@@ -1,6 +1,7 @@
 # Stress: soft ground. Flat 3 m, then a soft patch (mud, grass: MuJoCo's soft contact, solref 0.05 1)
 # over 4 m of flat ground, a 5 m slope up at 8 degrees, the 3 m top and the first metre of the slope
-# down; then dry ground to the end. The feet sink in and the stance legs are no longer rigid, which biases leg odometry.
+# down; then dry ground to the end. The feet sink in and the stance legs are no longer rigid, which
+# biases leg odometry.
 # Measured (feet.csv, stance feet = normal force > 20 N, flat stretches): the foot centres stand 16 mm
 # lower on the soft patch than on dry ground (0.022 m against 0.037 m; foot radius 0.04 m).
 # Measured (coral sim, seed 25): walked 24.2 m in 30.9 s, elevation range 0.71 m, shank contact in
