@@ -34,3 +34,5 @@ coral_test(test_ekf_rio coral_estimator coral_sensors coral_sim)
 # Off-screen rendering, video and plots (render/): a short run simulated in the test, then rendered.
 coral_test(test_render coral_render coral_sensors coral_sim)
 coral_test(test_plots coral_render)
+# The paper's six sequences (routes against Table I) and the stress scenarios (walked to the end).
+coral_test(test_sequences coral_sim)
