@@ -8,6 +8,8 @@ add_executable(coral
   command_eval.cpp
   command_render.cpp
   command_plot.cpp
+  command_run.cpp
+  command_ablate.cpp
 )
 target_include_directories(coral PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(coral PRIVATE coral_experiments coral_eval coral_render CLI11::CLI11)

@@ -33,5 +33,7 @@ Command addEstimateCommand(CLI::App& app);
 Command addEvalCommand(CLI::App& app);
 Command addRenderCommand(CLI::App& app);
 Command addPlotCommand(CLI::App& app);
+Command addRunCommand(CLI::App& app);
+Command addAblateCommand(CLI::App& app);
 
 }  // namespace coral::app

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
       addEvalCommand(app),
       addRenderCommand(app),
       addPlotCommand(app),
+      addRunCommand(app),
+      addAblateCommand(app),
   };
   try {
     app.parse(argc, argv);

@@ -2,10 +2,13 @@
 add_library(coral_estimator
   attitude_filter.cpp
   ekf_rio.cpp
+  graph_odometry.cpp
   gyro_preintegration.cpp
   leg_kinematics.cpp
   leg_velocity.cpp
   leg_velocity_preintegration.cpp
+  odometry.cpp
+  odometry_methods.cpp
   radar_ego_velocity.cpp
   sliding_window_odometry.cpp
 )

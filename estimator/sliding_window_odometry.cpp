@@ -37,9 +37,10 @@ struct SlidingWindowOdometry::Interval {
 
 namespace {
 
-// Square-root information L (L^T L = Sigma^-1) of a covariance with a floor on its standard deviations.
-Eigen::Matrix3d sqrtInformation(Eigen::Matrix3d covariance, double floor_sigma) {
-  covariance = 0.5 * (covariance + covariance.transpose()) + floor_sigma * floor_sigma * Eigen::Matrix3d::Identity();
+// Square-root information L (L^T L = Sigma^-1) of a covariance with floors on its standard deviations.
+Eigen::Matrix3d sqrtInformation(Eigen::Matrix3d covariance, const Eigen::Vector3d& floor_sigma) {
+  covariance = 0.5 * (covariance + covariance.transpose());
+  covariance.diagonal() += floor_sigma.cwiseAbs2();
   const Eigen::Matrix3d information = covariance.inverse();
   return Eigen::LLT<Eigen::Matrix3d>(information).matrixU();
 }
@@ -132,14 +133,14 @@ msg::PoseStamped SlidingWindowOdometry::addFrame(double t, const Eigen::Quaterni
       interval->rotation.reset(GyroYawFactor::Create(delta_yaw, std::sqrt(std::max(yaw_variance, 1e-12))));
     } else {
       interval->integration.reset(VelocityIntegrationFactor6Dof::Create(QuaternionRotation{}, A, B, L_integration));
-      interval->rotation.reset(GyroRotationFactor::Create(dR, sqrtInformation(gyro_.covariance(), 1e-6)));
+      interval->rotation.reset(GyroRotationFactor::Create(dR, sqrtInformation(gyro_.covariance(), Eigen::Vector3d::Constant(1e-6))));
     }
     interval->velocity_walk.reset(RandomWalkFactor::Create(options_.velocity_random_walk, dt));
     interval->radar_bias_walk.reset(RandomWalkFactor::Create(options_.radar_bias_random_walk, dt));
     interval->leg_bias_walk.reset(RandomWalkFactor::Create(options_.leg_bias_random_walk, dt));
     if (options_.use_leg) {
       if (!leg_gap_ && leg_.duration() > 0.0) {
-        const Eigen::Matrix3d L_leg = sqrtInformation(leg_.covariance(), options_.leg_velocity_floor * dt);
+        const Eigen::Matrix3d L_leg = sqrtInformation(leg_.covariance(), Eigen::Vector3d::Constant(options_.leg_velocity_floor * dt));
         if (model == OrientationModel::FourDof)
           interval->leg.reset(LegVelocityFactor4Dof::Create(YawRotation{prev.R_rp}, leg_.deltaP(), leg_.biasJacobian(), L_leg));
         else

@@ -50,9 +50,13 @@ struct SlidingWindowOptions {
   // its bias may wander by ~1 cm/s over a minute; the leg's changes with the ground and the gait. Assumed.
   double radar_bias_random_walk = 0.001;
   double leg_bias_random_walk = 0.01;
-  // m/s: floors on the measurements' standard deviations (a RANSAC's covariance from a few inliers, or an
-  // encoder-only leg covariance, is optimistic).
-  double radar_velocity_floor = 0.03;
+  // m/s: floors on the measurements' standard deviations (a RANSAC's covariance from its inliers' spread is
+  // optimistic). Radar, per body axis: the 68th percentile of the decoupled RANSAC's errors on the recorded
+  // short scenarios (x, y 0.02-0.03; z 0.06-0.14: elevation is a chip radar's weak axis); its errors are
+  // heavy-tailed (95th percentiles 3-10 times larger), which the Cauchy loss below takes. Leg: the fused
+  // rolling-contact error on the same runs (0.005-0.06 per axis), held over a whole frame as fully correlated
+  // (touchdown transients last ~80 ms).
+  Eigen::Vector3d radar_velocity_floor = Eigen::Vector3d(0.03, 0.03, 0.10);
   double leg_velocity_floor = 0.05;
   // Cauchy loss scales, in standard deviations of the whitened residual: beyond them a factor is an outlier
   // (a bus filling the radar's view; a slipping foot).

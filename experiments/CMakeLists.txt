@@ -1,7 +1,11 @@
 # experiments: the testbed's jobs end to end (scenario -> sim -> sensors -> estimators -> scores -> reports):
 # what `coral sim`, `coral run` and `coral ablate` do, as a library the tests can drive.
 add_library(coral_experiments
+  ablation.cpp
+  process_pool.cpp
   record_run.cpp
+  run_report.cpp
+  scenario_run.cpp
 )
 target_include_directories(coral_experiments PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(coral_experiments PUBLIC coral_sensors coral_sim)
+target_link_libraries(coral_experiments PUBLIC coral_sensors coral_sim coral_estimator coral_eval)

@@ -30,10 +30,40 @@ void Imu::addBiasStep(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel)
 }
 
 msg::ImuSample Imu::sample(mjData* data, double t) {
-  mj_rnePostConstraint(model_, data);
-  mjtNum acc[6], vel[6];  // [angular; linear], site frame
-  mj_objectAcceleration(model_, data, mjOBJ_SITE, site_, acc, /*flg_local=*/1);  // includes -gravity
-  mj_objectVelocity(model_, data, mjOBJ_SITE, site_, vel, /*flg_local=*/1);
+  // The site's orientation and world velocity now: what the output period is measured between.
+  Eigen::Matrix3d R_WI;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R_WI(r, c) = data->site_xmat[9 * site_ + 3 * r + c];
+  mjtNum vel_world[6];  // [angular; linear] at the site, world orientation
+  mj_objectVelocity(model_, data, mjOBJ_SITE, site_, vel_world, /*flg_local=*/0);
+  const Eigen::Vector3d v_W(vel_world[3], vel_world[4], vel_world[5]);
+
+  Eigen::Vector3d rate_I, force_I;
+  if (previous_ && t > previous_->t) {
+    // Like the 3DM-GX5's own output (it samples at 1 kHz and filters down to the output rate), each sample is
+    // the mean over its period: the rotation vector of R_prev^T R_now over the period (coning-free), and the
+    // mean specific force, the world velocity change minus gravity, in the frame halfway through. Sampling
+    // the instantaneous values instead aliases the trot's footfall impacts (one every 0.25 s, in phase with the
+    // 100 Hz samples) into a bias that no real IMU shows.
+    const double period = t - previous_->t;
+    const Eigen::AngleAxisd turn(previous_->R_WI.transpose() * R_WI);
+    const Eigen::Vector3d phi = turn.angle() * turn.axis();
+    rate_I = phi / period;
+    const Eigen::Matrix3d R_mid = previous_->R_WI * Eigen::AngleAxisd(0.5 * turn.angle(), turn.axis()).toRotationMatrix();
+    const Eigen::Vector3d gravity(model_->opt.gravity[0], model_->opt.gravity[1], model_->opt.gravity[2]);
+    force_I = R_mid.transpose() * ((v_W - previous_->v_W) / period - gravity);
+  } else {
+    // The first sample: the instant's values (mj_rnePostConstraint fills only derived outputs the physics
+    // never reads, as MuJoCo's own accelerometer does, so the simulated state stays bit-identical).
+    mj_rnePostConstraint(model_, data);
+    mjtNum acc[6], vel[6];  // [angular; linear], site frame
+    mj_objectAcceleration(model_, data, mjOBJ_SITE, site_, acc, /*flg_local=*/1);  // includes -gravity
+    mj_objectVelocity(model_, data, mjOBJ_SITE, site_, vel, /*flg_local=*/1);
+    rate_I = Eigen::Vector3d(vel[0], vel[1], vel[2]);
+    force_I = Eigen::Vector3d(acc[3], acc[4], acc[5]);
+  }
+  previous_ = Previous{t, R_WI, v_W};
+
   // Discrete white noise of a density q sampled at rate f has sigma = q sqrt(f); a random walk of
   // density q moves by q sqrt(dt) per sample.
   const double dt = 1.0 / options_.rate;
@@ -41,10 +71,8 @@ msg::ImuSample Imu::sample(mjData* data, double t) {
   accel_bias_ += gaussian(accel_walk_, options_.accel_bias_random_walk * std::sqrt(dt));
   msg::ImuSample s;
   s.t = t;
-  s.gyro = Eigen::Vector3d(vel[0], vel[1], vel[2]) + gyro_bias_ +
-           gaussian(gyro_noise_, options_.gyro_noise_density * std::sqrt(options_.rate));
-  s.accel = Eigen::Vector3d(acc[3], acc[4], acc[5]) + accel_bias_ +
-            gaussian(accel_noise_, options_.accel_noise_density * std::sqrt(options_.rate));
+  s.gyro = rate_I + gyro_bias_ + gaussian(gyro_noise_, options_.gyro_noise_density * std::sqrt(options_.rate));
+  s.accel = force_I + accel_bias_ + gaussian(accel_noise_, options_.accel_noise_density * std::sqrt(options_.rate));
   return s;
 }
 

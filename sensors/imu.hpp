@@ -4,6 +4,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
+#include <optional>
 #include "messages/messages.hpp"
 #include "sensors/noise.hpp"
 
@@ -28,10 +29,10 @@ class Imu {
   Imu(const mjModel* model, ImuOptions options, std::uint64_t seed);
 
   const ImuOptions& options() const { return options_; }
-  // Samples the IMU for the instant whose kinematics `data` holds (after mj_step: the step's start), at
-  // time t. It runs mj_rnePostConstraint, which fills only derived outputs (cacc, cfrc_int, cfrc_ext) that
-  // the physics never reads, as MuJoCo's own accelerometer does: the simulated state stays bit-identical
-  // (tests/test_sensors.cpp proves it).
+  // Samples the IMU at time t from the kinematics `data` holds (after mj_step: the step's start): the mean
+  // rate and specific force since the previous sample (the first sample: the instant's, through
+  // mj_rnePostConstraint, which fills only derived outputs the physics never reads). The simulated state
+  // stays bit-identical (tests/test_sensors.cpp proves it).
   msg::ImuSample sample(mjData* data, double t);
   // Fault: a step added to the biases from now on.
   void addBiasStep(const Eigen::Vector3d& gyro, const Eigen::Vector3d& accel);
@@ -47,6 +48,12 @@ class Imu {
   int site_ = -1;
   NoiseStream gyro_noise_, accel_noise_, gyro_walk_, accel_walk_;
   Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero(), accel_bias_ = Eigen::Vector3d::Zero();
+  struct Previous {
+    double t;
+    Eigen::Matrix3d R_WI;  // site orientation
+    Eigen::Vector3d v_W;   // site velocity, world
+  };
+  std::optional<Previous> previous_;  // the last sample's state: each sample is the mean since then
 };
 
 }  // namespace coral::sensors

@@ -22,7 +22,6 @@ coral_test(test_radar coral_sensors)
 coral_test(test_radar_ego_velocity coral_estimator)
 coral_test(test_odometry_factors coral_estimator)
 coral_test(test_sliding_window_odometry coral_estimator)
-coral_test(test_trajectory_metrics coral_eval)
 coral_test(test_trajectory_metrics coral_eval coral_sim)  # coral_sim: a real ground truth to score
 target_compile_definitions(test_trajectory_metrics PRIVATE CORAL_BINARY="$<TARGET_FILE:coral>")  # `coral eval` end to end
 add_dependencies(test_trajectory_metrics coral)
@@ -36,3 +35,4 @@ coral_test(test_render coral_render coral_sensors coral_sim)
 coral_test(test_plots coral_render)
 # The paper's six sequences (routes against Table I) and the stress scenarios (walked to the end).
 coral_test(test_sequences coral_sim)
+coral_test(test_graph_odometry coral_experiments)

@@ -1,0 +1,80 @@
+// coral run: one scenario end to end (simulate, record, estimate with every method, score, report).
+#include <unistd.h>
+
+#include <cstdio>
+#include <sstream>
+
+#include "apps/command.hpp"
+#include "estimator/odometry_methods.hpp"
+#include "experiments/scenario_run.hpp"
+#include "sim/scenario.hpp"
+
+namespace fs = std::filesystem;
+
+namespace coral::app {
+
+namespace {
+
+std::vector<std::string> splitList(const std::vector<std::string>& items) {
+  std::vector<std::string> out;
+  for (const std::string& item : items) {
+    std::stringstream ss(item);
+    for (std::string part; std::getline(ss, part, ',');)
+      if (!part.empty()) out.push_back(part);
+  }
+  return out;
+}
+
+}  // namespace
+
+Command addRunCommand(CLI::App& app) {
+  auto* cli = app.add_subcommand(
+      "run", "simulate a scenario, estimate with every method (and the variants asked for), score, and report");
+  struct Args {
+    std::string scenario, out;
+    std::vector<std::string> methods, variants;
+    std::optional<std::uint64_t> seed;
+    unsigned seeds = 1;
+    std::optional<double> duration;
+    bool force = false, quiet = false;
+  };
+  auto args = std::make_shared<Args>();
+  cli->add_option("scenario", args->scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
+  cli->add_option("--methods", args->methods,
+                  "methods, comma-separated: ekf-rio, mono, radar, leg, coral (default: all five)");
+  cli->add_option("--variants", args->variants,
+                  "more variants, a method with ablation switches: e.g. coral-6dof, radar-single, leg-point "
+                  "(switches: single|decoupled, 4dof|6dof, point|rolling)");
+  auto* seed = cli->add_option("--seed", args->seed, "run this one seed (default: the scenario's)");
+  cli->add_option("--seeds", args->seeds, "run K seeds: the scenario's seed and the K-1 after it")
+      ->check(CLI::Range(1u, 1000u))
+      ->excludes(seed);
+  cli->add_option("--duration", args->duration, "override the scenario's time limit (s)")->check(CLI::PositiveNumber);
+  cli->add_option("--out", args->out, "output folder, new or empty (default: runs/<scenario>-<date>-<time>)");
+  cli->add_flag("--force", args->force, "write into a folder that already holds results");
+  cli->add_flag("--quiet", args->quiet, "print only the summary");
+  return {cli, [args] {
+            const sim::Scenario scenario = sim::loadScenario(args->scenario);
+            experiments::ScenarioRunOptions options;
+            std::vector<std::string> names = splitList(args->methods);
+            if (names.empty()) names = estimator::methodNames();
+            for (const std::string& v : splitList(args->variants)) names.push_back(v);
+            for (const std::string& name : names) options.variants.push_back(estimator::parseVariant(name));
+            if (args->seed) options.seeds = {*args->seed};
+            else
+              for (unsigned k = 0; k < args->seeds; ++k) options.seeds.push_back(scenario.seed + k);
+            options.duration = args->duration;
+            if (!args->quiet)
+              options.log = [](const std::string& line) {
+                std::fputs((line + (line.empty() || line.back() != '\n' ? "\n" : "")).c_str(), stdout);
+                std::fflush(stdout);
+              };
+            const std::string out = args->out.empty() ? defaultOutput(scenario.name) : args->out;
+            prepareOutput(out, args->force);
+            const experiments::ScenarioRun run = experiments::runScenario(scenario, options, out);
+            std::printf("wrote %s (report.md, metrics.csv, seed-*/)\n", out.c_str());
+            return run.anyFailure() ? kExitFailed : 0;
+          }};
+}
+
+}  // namespace coral::app

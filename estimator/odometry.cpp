@@ -1,0 +1,46 @@
+#include "estimator/odometry.hpp"
+
+#include <chrono>
+
+#include "estimator/ekf_rio.hpp"
+#include "estimator/graph_odometry.hpp"
+
+namespace coral::estimator {
+
+OdometryRun runOdometry(const msg::Dataset& dataset, const OdometryConfig& config) {
+  const auto start = std::chrono::steady_clock::now();
+  OdometryRun run;
+  run.variant = variantName(config);
+  if (config.method == "ekf-rio") {
+    EkfRioOptions options;
+    options.imu = imuNoiseFromMetadata(dataset.meta, dataset.directory);
+    options.ego_velocity.ransac = config.ransac;
+    EkfRioRun ekf = runEkfRio(dataset, options);
+    run.poses = std::move(ekf.poses);
+    run.counts = {{"radar scans", ekf.scans},
+                  {"radar updates accepted", ekf.accepted},
+                  {"radar zero-velocity updates", ekf.zero_velocity},
+                  {"radar updates gated out", ekf.gated},
+                  {"radar scans without an estimate", ekf.no_estimate},
+                  {"radar scans before the rest period", ekf.before_start},
+                  {"IMU samples ignored", ekf.ignored_imu}};
+    for (const auto& [reason, n] : ekf.no_estimate_reasons) run.dropped["radar: " + reason] = n;
+  } else {
+    GraphOdometryResult graph = runGraphOdometry(dataset, config);
+    run.poses = std::move(graph.poses);
+    const SlidingWindowStats& s = graph.stats;
+    run.counts = {{"radar frames", s.frames},
+                  {"radar velocity factors", s.radar_factors},
+                  {"leg factors", s.leg_factors},
+                  {"intervals without leg data", s.leg_gaps},
+                  {"solver iterations", s.solver_iterations},
+                  {"solver failures", s.solver_failures}};
+    for (const auto& [reason, n] : graph.radar_dropped) run.dropped["radar: " + reason] = n;
+    for (const auto& [reason, n] : graph.leg_dropped) run.dropped["leg: " + reason] = n;
+    run.frame_seconds = std::move(graph.frame_seconds);
+  }
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+}  // namespace coral::estimator

@@ -1,0 +1,27 @@
+#pragma once
+// Every method of odometry_methods.hpp run over a dataset through one call, so `coral estimate`,
+// `coral run` and the tests treat EKF-RIO and the graph methods alike.
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "estimator/odometry_methods.hpp"
+#include "messages/dataset.hpp"
+
+namespace coral::estimator {
+
+struct OdometryRun {
+  std::string variant;                         // variantName(config): the trajectory's file name
+  std::vector<msg::PoseStamped> poses;         // body poses in the odometry frame, one per radar frame
+  std::vector<std::pair<std::string, long>> counts;  // what happened, e.g. {"radar updates accepted", 512}
+  std::map<std::string, long> dropped;         // why measurements were dropped ("radar: too few inliers" -> n)
+  std::vector<double> frame_seconds;           // wall time per radar frame (graph methods)
+  double seconds = 0.0;                        // wall time of the whole run
+};
+
+// Throws msg::DatasetError (metadata the method needs), std::runtime_error (no rest period to start from, a
+// diverged estimate).
+OdometryRun runOdometry(const msg::Dataset& dataset, const OdometryConfig& config);
+
+}  // namespace coral::estimator

@@ -1,0 +1,104 @@
+#include "estimator/odometry_methods.hpp"
+
+#include <stdexcept>
+
+namespace coral::estimator {
+
+const std::vector<std::string>& methodNames() {
+  static const std::vector<std::string> names = {"ekf-rio", "mono", "radar", "leg", "coral"};
+  return names;
+}
+
+namespace {
+
+OdometryConfig defaults(const std::string& method) {
+  OdometryConfig c;
+  c.method = method;
+  if (method == "ekf-rio") {
+    c.ransac = EgoVelocityRansac::Single;
+    c.use_leg = false;
+  } else if (method == "mono") {
+    c.ransac = EgoVelocityRansac::Single;
+    c.orientation = OrientationModel::SixDof;
+    c.use_leg = false;
+  } else if (method == "radar") {
+    c.use_leg = false;
+  } else if (method == "leg") {
+    c.use_radar = false;
+  } else if (method != "coral") {
+    std::string known;
+    for (const std::string& n : methodNames()) known += (known.empty() ? "" : ", ") + n;
+    throw std::invalid_argument("unknown method '" + method + "' (known: " + known + ")");
+  }
+  return c;
+}
+
+}  // namespace
+
+OdometryConfig odometryConfig(const std::string& method, const AblationSwitches& switches) {
+  OdometryConfig c = defaults(method);
+  if (switches.ransac) {
+    if (!c.use_radar) throw std::invalid_argument("method '" + method + "' uses no radar: --ransac does not apply");
+    c.ransac = *switches.ransac;
+  }
+  if (switches.orientation) {
+    if (method == "ekf-rio") throw std::invalid_argument("method 'ekf-rio' is a filter: --dof does not apply");
+    c.orientation = *switches.orientation;
+  }
+  if (switches.contact) {
+    if (!c.use_leg) throw std::invalid_argument("method '" + method + "' uses no legs: --contact does not apply");
+    c.contact = *switches.contact;
+  }
+  return c;
+}
+
+std::string toString(EgoVelocityRansac ransac) { return ransac == EgoVelocityRansac::Single ? "single" : "decoupled"; }
+std::string toString(OrientationModel orientation) { return orientation == OrientationModel::FourDof ? "4dof" : "6dof"; }
+std::string toString(ContactModel contact) { return contact == ContactModel::Point ? "point" : "rolling"; }
+
+EgoVelocityRansac parseRansac(const std::string& text) {
+  if (text == "single") return EgoVelocityRansac::Single;
+  if (text == "decoupled") return EgoVelocityRansac::Decoupled;
+  throw std::invalid_argument("RANSAC '" + text + "': expected single or decoupled");
+}
+OrientationModel parseOrientation(const std::string& text) {
+  if (text == "4dof") return OrientationModel::FourDof;
+  if (text == "6dof") return OrientationModel::SixDof;
+  throw std::invalid_argument("optimisation '" + text + "': expected 4dof or 6dof");
+}
+ContactModel parseContact(const std::string& text) {
+  if (text == "point") return ContactModel::Point;
+  if (text == "rolling") return ContactModel::Rolling;
+  throw std::invalid_argument("contact '" + text + "': expected point or rolling");
+}
+
+std::string variantName(const OdometryConfig& config) {
+  const OdometryConfig base = defaults(config.method);
+  std::string name = config.method;
+  if (config.use_radar && config.ransac != base.ransac) name += "-" + toString(config.ransac);
+  if (config.method != "ekf-rio" && config.orientation != base.orientation) name += "-" + toString(config.orientation);
+  if (config.use_leg && config.contact != base.contact) name += "-" + toString(config.contact);
+  return name;
+}
+
+OdometryConfig parseVariant(const std::string& name) {
+  std::string method;
+  for (const std::string& m : methodNames())
+    if (name.compare(0, m.size(), m) == 0 && (name.size() == m.size() || name[m.size()] == '-') && m.size() > method.size())
+      method = m;
+  if (method.empty()) return odometryConfig(name);  // throws, listing the known methods
+  AblationSwitches switches;
+  std::size_t at = method.size();
+  while (at < name.size()) {
+    const std::size_t end = std::min(name.find('-', at + 1), name.size());
+    const std::string token = name.substr(at + 1, end - at - 1);
+    if (token == "single" || token == "decoupled") switches.ransac = parseRansac(token);
+    else if (token == "4dof" || token == "6dof") switches.orientation = parseOrientation(token);
+    else if (token == "point" || token == "rolling") switches.contact = parseContact(token);
+    else throw std::invalid_argument("variant '" + name + "': '" + token + "' is none of single, decoupled, 4dof, 6dof, point, rolling");
+    at = end;
+  }
+  return odometryConfig(method, switches);
+}
+
+}  // namespace coral::estimator

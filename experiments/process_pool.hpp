@@ -1,0 +1,24 @@
+#pragma once
+// Runs commands as child processes, at most `jobs` at a time (coral ablate's parallelism: one process per
+// scenario and seed, so a crash or a fall stays inside its job and every core is busy).
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace coral::experiments {
+
+struct Job {
+  std::vector<std::string> argv;  // argv[0] is the program's path
+  std::string log_path;           // the job's stdout and stderr go here
+};
+
+struct JobResult {
+  int exit_code = -1;  // the process's exit status, or 128 + signal when it was killed
+  double seconds = 0.0;
+};
+
+// Runs every job and returns their results in the jobs' order. on_done (optional) is called as each ends.
+std::vector<JobResult> runJobs(const std::vector<Job>& jobs, int parallel,
+                               const std::function<void(std::size_t index, const JobResult&)>& on_done = {});
+
+}  // namespace coral::experiments

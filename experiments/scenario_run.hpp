@@ -1,0 +1,74 @@
+#pragma once
+// `coral run`: one scenario, end to end, for one or more seeds. Per seed it simulates and records the run,
+// runs every estimator variant on the recorded dataset, scores each against the simulator's ground truth
+// and writes the results; across seeds it writes one table. Folder layout (README "What coral run writes"):
+//   OUT/seed-<N>/                   the run folder of `coral sim` (dataset, ground truth, summary.json)
+//   OUT/seed-<N>/estimates/<v>.tum  each variant's trajectory (TUM)
+//   OUT/seed-<N>/metrics/<v>.json   its full scores (eval/metrics_report), <v>.errors.csv per-pose errors
+//   OUT/metrics.csv                 one row per seed and variant (what `coral ablate` reads back)
+//   OUT/report.md                   the tables
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "estimator/odometry_methods.hpp"
+#include "eval/trajectory_metrics.hpp"
+#include "sim/scenario.hpp"
+#include "sim/simulation.hpp"
+
+namespace coral::experiments {
+
+struct ScenarioRunOptions {
+  std::vector<estimator::OdometryConfig> variants;  // default (empty): the five methods of Table II
+  std::vector<std::uint64_t> seeds;                 // default (empty): the scenario's own seed
+  std::optional<double> duration;                   // overrides the scenario's time limit
+  eval::TrajectoryMetricsOptions scoring;           // posyaw alignment, 0.02 s association (rpg toolbox)
+  std::function<void(const std::string&)> log;      // progress lines (optional)
+};
+
+struct VariantScore {
+  std::string variant;  // variantName(config)
+  std::string method;
+  std::uint64_t seed = 0;
+  bool ok = false;
+  std::string error;    // why it has no score (an exception from the estimator or the scoring)
+  double ate_t = 0, ate_r = 0, rte_t = 0, rte_r = 0, ate_z = 0, drift_pct = 0;  // m, deg, m, deg, m, %
+  std::size_t poses = 0;
+  double seconds = 0.0;            // estimator wall time
+  double frame_median_ms = 0.0;    // per radar frame (graph methods; 0 for ekf-rio)
+  double frame_p95_ms = 0.0;
+};
+
+struct SeedRun {
+  std::uint64_t seed = 0;
+  std::string folder;
+  sim::RunSummary summary;
+  std::vector<VariantScore> scores;
+};
+
+struct ScenarioRun {
+  std::string scenario;
+  std::vector<SeedRun> seeds;
+  bool anyFailure() const;  // a fall, or a variant without a score
+};
+
+const std::vector<std::string>& metricsColumns();  // the header of metrics.csv
+
+// `out` must exist and be empty (the caller checks). Writes everything above.
+ScenarioRun runScenario(sim::Scenario scenario, const ScenarioRunOptions& options, const std::string& out);
+
+// Reads an OUT/metrics.csv back (msg::DatasetError naming the file, line and field on bad content).
+std::vector<VariantScore> readMetricsCsv(const std::string& path, std::string* scenario = nullptr);
+
+// Mean of a metric over the seeds of one variant, with the standard deviation when there are several.
+struct MeanSpread {
+  double mean = 0.0;
+  std::optional<double> spread;
+  int n = 0;
+};
+MeanSpread overSeeds(const std::vector<VariantScore>& scores, const std::string& variant,
+                     double VariantScore::*metric);
+
+}  // namespace coral::experiments

@@ -1,0 +1,52 @@
+// The graph methods on recorded short scenarios (simulated here): every one runs to the end without a
+// non-finite pose, and stays within bounds of the ground truth. Prints each method's errors.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "estimator/graph_odometry.hpp"
+#include "eval/trajectory_metrics.hpp"
+#include "experiments/record_run.hpp"
+
+namespace coral {
+namespace {
+
+namespace fs = std::filesystem;
+
+const msg::Dataset& recorded(const std::string& name, double duration) {
+  static std::map<std::string, msg::Dataset> cache;
+  if (auto it = cache.find(name); it != cache.end()) return it->second;
+  sim::Scenario scenario = sim::loadScenario(std::string(CORAL_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  scenario.duration = duration;
+  const fs::path out = fs::temp_directory_path() / ("coral_test_graph_" + name);
+  fs::remove_all(out);
+  fs::create_directories(out);
+  experiments::recordRun(scenario, out.string());
+  return cache.emplace(name, msg::readDataset(out.string())).first->second;
+}
+
+class GraphOdometryOnRecordedRuns : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GraphOdometryOnRecordedRuns, EveryMethodRunsToTheEndAndStaysNearTheTruth) {
+  const msg::Dataset& data = recorded(GetParam(), 20.0);
+  for (const std::string variant : {"mono", "radar", "leg", "coral", "radar-single", "radar-6dof", "leg-point"}) {
+    const auto config = estimator::parseVariant(variant);
+    const estimator::GraphOdometryResult result = estimator::runGraphOdometry(data, config);
+    ASSERT_GT(result.poses.size(), 300u) << variant;
+    for (const msg::PoseStamped& p : result.poses) ASSERT_TRUE(p.position.allFinite()) << variant;
+    const eval::TrajectoryMetrics m = eval::scoreTrajectory(result.poses, data.ground_truth);
+    std::printf("%-8s %-13s ATE_t %.3f m  ATE_r %.2f deg  ATE_z %.3f m  RTE_t %.3f m  (%zu frames, %ld leg factors)\n",
+                GetParam().c_str(), variant.c_str(), m.ateTranslation(), m.ateRotation(), m.ateZ(), m.rteTranslation(),
+                result.poses.size(), result.stats.leg_factors);
+    // ~15 m walked. The radar alone may drift where a car fills its view (actors), but must not diverge.
+    const bool radar_alone = config.use_radar && !config.use_leg;
+    EXPECT_LT(m.ateTranslation(), radar_alone ? 3.0 : 0.5) << variant;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(ShortScenarios, GraphOdometryOnRecordedRuns,
+                         ::testing::Values("flat_loop", "stairs", "slope", "actors"));
+
+}  // namespace
+}  // namespace coral
