@@ -8,6 +8,7 @@
 
 #include "apps/command.hpp"
 #include "render/run_renderer.hpp"
+#include "render/run_video.hpp"
 #include "render/video_writer.hpp"
 
 namespace fs = std::filesystem;
@@ -38,40 +39,36 @@ int runRender(const RenderArgs& a) {
     throw std::runtime_error("--out '" + out + "' already exists; choose another file or pass --force");
   if (!fs::path(out).parent_path().empty() && !fs::is_directory(fs::path(out).parent_path()))
     throw std::runtime_error("--out '" + out + "': its folder does not exist");
-  const render::RunRecording run = render::readRunRecording(a.run);
-  render::RenderOptions options;
-  options.width = a.width, options.height = a.height;
-  options.camera = a.camera == "overview" ? render::CameraView::Overview : render::CameraView::Follow;
-  render::RunRenderer renderer(run, kRobotModel, options);
-  for (const std::string& note : renderer.notes()) std::cerr << "note: " << note << '\n';
-  const double start = a.start.value_or(renderer.startTime());
-  const double end = std::min(a.end.value_or(renderer.endTime()), renderer.endTime());
-  if (start < renderer.startTime() || start > renderer.endTime())
-    throw std::runtime_error("--start " + std::to_string(start) + " s is outside the run (" +
-                             std::to_string(renderer.startTime()) + " .. " + std::to_string(renderer.endTime()) + " s)");
-  std::vector<std::uint8_t> rgb;
+  const render::CameraView camera = a.camera == "overview" ? render::CameraView::Overview : render::CameraView::Follow;
   if (isPng(out)) {
+    const render::RunRecording run = render::readRunRecording(a.run);
+    render::RenderOptions options;
+    options.width = a.width, options.height = a.height;
+    options.camera = camera;
+    render::RunRenderer renderer(run, kRobotModel, options);
+    for (const std::string& note : renderer.notes()) std::cerr << "note: " << note << '\n';
+    const double start = a.start.value_or(renderer.startTime());
+    if (start < renderer.startTime() || start > renderer.endTime())
+      throw std::runtime_error("--start " + std::to_string(start) + " s is outside the run (" +
+                               std::to_string(renderer.startTime()) + " .. " + std::to_string(renderer.endTime()) + " s)");
+    std::vector<std::uint8_t> rgb;
     renderer.render(start, rgb);
     render::writePng(out, a.width, a.height, rgb);
     std::printf("wrote %s (t = %.2f s, %dx%d)\n", out.c_str(), start, a.width, a.height);
     return 0;
   }
-  if (end <= start) throw std::runtime_error("--end must be after --start");
-  // Frame k shows t = start + k / fps, for every such t up to end.
-  const long frames = static_cast<long>(std::floor((end - start) * a.fps + 1e-9)) + 1;
-  render::VideoOptions video;
-  video.fps = a.fps;
-  render::VideoWriter writer(out, a.width, a.height, video);
+  render::VideoRequest request;
+  request.width = a.width, request.height = a.height, request.fps = a.fps;
+  request.start = a.start, request.end = a.end;
+  request.camera = camera;
   const bool show = !a.quiet && isatty(STDERR_FILENO);
-  for (long k = 0; k < frames; ++k) {
-    renderer.render(start + static_cast<double>(k) / a.fps, rgb);
-    writer.write(rgb);
-    if (show && k % 10 == 0) std::fprintf(stderr, "\rframe %ld / %ld", k + 1, frames), std::fflush(stderr);
-  }
-  writer.finish();
+  const render::VideoResult video = render::renderVideo(a.run, out, request, kRobotModel, [&](long k, long frames) {
+    if (show && (k % 10 == 0 || k == frames)) std::fprintf(stderr, "\rframe %ld / %ld", k, frames), std::fflush(stderr);
+  });
   if (show) std::fprintf(stderr, "\n");
-  std::printf("wrote %s (%ld frames, %dx%d at %g fps, t %.2f .. %.2f s)\n", out.c_str(), frames, a.width, a.height,
-              a.fps, start, start + (frames - 1) / a.fps);
+  for (const std::string& note : video.notes) std::cerr << "note: " << note << '\n';
+  std::printf("wrote %s (%ld frames, %dx%d at %g fps, t %.2f .. %.2f s)\n", out.c_str(), video.frames, a.width, a.height,
+              a.fps, video.start, video.end);
   return 0;
 }
 

@@ -36,7 +36,8 @@ Command addRunCommand(CLI::App& app) {
     std::optional<std::uint64_t> seed;
     unsigned seeds = 1;
     std::optional<double> duration;
-    bool force = false, quiet = false;
+    bool force = false, quiet = false, video = false, no_plots = false;
+    std::optional<double> video_start, video_end;
   };
   auto args = std::make_shared<Args>();
   cli->add_option("scenario", args->scenario, "scenario YAML file")->required()->check(CLI::ExistingFile);
@@ -51,6 +52,10 @@ Command addRunCommand(CLI::App& app) {
       ->excludes(seed);
   cli->add_option("--duration", args->duration, "override the scenario's time limit (s)")->check(CLI::PositiveNumber);
   cli->add_option("--out", args->out, "output folder, new or empty (default: runs/<scenario>-<date>-<time>)");
+  cli->add_flag("--video", args->video, "also render each seed's run into seed-<N>/video.mp4 (640x480, 15 fps)");
+  cli->add_option("--video-start", args->video_start, "the video's first frame (s; default: the run's start)");
+  cli->add_option("--video-end", args->video_end, "the video's last frame (s; default: the run's end)");
+  cli->add_flag("--no-plots", args->no_plots, "skip the trajectory and ATE plots");
   cli->add_flag("--force", args->force, "write into a folder that already holds results");
   cli->add_flag("--quiet", args->quiet, "print only the summary");
   return {cli, [args] {
@@ -64,6 +69,14 @@ Command addRunCommand(CLI::App& app) {
             else
               for (unsigned k = 0; k < args->seeds; ++k) options.seeds.push_back(scenario.seed + k);
             options.duration = args->duration;
+            options.plots = !args->no_plots;
+            if (args->video) {
+              render::VideoRequest video;
+              video.fps = 15.0;
+              video.start = args->video_start;
+              video.end = args->video_end;
+              options.video = video;
+            }
             if (!args->quiet)
               options.log = [](const std::string& line) {
                 std::fputs((line + (line.empty() || line.back() != '\n' ? "\n" : "")).c_str(), stdout);

@@ -75,6 +75,16 @@ std::string runReport(const ScenarioRun& run, const sim::Scenario& scenario) {
   }
   md += "## Errors\n\n" + eval::toMarkdown(table) + "\n## Time\n\n" + eval::toMarkdown(timing) + "\n";
 
+  for (const SeedRun& s : run.seeds) {
+    if (s.plots.empty() && s.video.empty() && s.notes.empty()) continue;
+    md += "## Seed " + std::to_string(s.seed) + "\n\n";
+    for (const std::string& p : s.plots)
+      if (p.size() > 4 && p.compare(p.size() - 4, 4, ".png") == 0) md += "![" + p + "](" + p + ")\n\n";
+    if (!s.video.empty()) md += "Video: [" + s.video + "](" + s.video + ")\n\n";
+    for (const std::string& n : s.notes) md += "- " + n + "\n";
+    if (!s.notes.empty()) md += "\n";
+  }
+
   std::string failures;
   for (const VariantScore& s : all)
     if (!s.ok) failures += "- seed " + std::to_string(s.seed) + ", " + s.variant + ": " + s.error + "\n";

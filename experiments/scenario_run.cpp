@@ -12,6 +12,7 @@
 #include "messages/csv.hpp"
 #include "messages/dataset.hpp"
 #include "messages/tum_writer.hpp"
+#include "render/trajectory_plots.hpp"
 
 namespace fs = std::filesystem;
 
@@ -38,9 +39,15 @@ double percentile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
 }
 
+// What the plots need of a scored variant: its trajectory aligned onto the truth, and its ATE over time.
+struct Plotted {
+  render::NamedTrajectory aligned;
+  render::ErrorSeries ate;
+};
+
 VariantScore scoreVariant(const msg::Dataset& dataset, const std::vector<msg::PoseStamped>& ground_truth,
                           const estimator::OdometryConfig& config, std::uint64_t seed, const fs::path& folder,
-                          const eval::TrajectoryMetricsOptions& scoring) {
+                          const eval::TrajectoryMetricsOptions& scoring, std::vector<Plotted>& plotted) {
   VariantScore score;
   score.variant = estimator::variantName(config);
   score.method = config.method;
@@ -64,10 +71,36 @@ VariantScore scoreVariant(const msg::Dataset& dataset, const std::vector<msg::Po
     score.ate_z = m.ateZ();
     score.drift_pct = m.drift();
     score.ok = true;
+    Plotted p;
+    p.aligned.name = score.variant;
+    for (const msg::PoseStamped& pose : run.poses) p.aligned.poses.push_back(m.transform.apply(pose));
+    p.ate = {score.variant, m.ate.t, m.ate.translation};
+    plotted.push_back(std::move(p));
   } catch (const std::exception& e) {
     score.error = e.what();
   }
   return score;
+}
+
+// Top-down and side views of every scored variant against the truth, and their ATE over time (plots/).
+void makePlots(SeedRun& seed_run, const std::vector<Plotted>& plotted, const std::vector<msg::PoseStamped>& ground_truth,
+               const std::string& scenario, const std::string& out) {
+  const fs::path plots = fs::path(seed_run.folder) / "plots";
+  fs::create_directories(plots);
+  std::vector<render::NamedTrajectory> aligned;
+  std::vector<render::ErrorSeries> ate;
+  for (const Plotted& p : plotted) aligned.push_back(p.aligned), ate.push_back(p.ate);
+  render::PlotOptions options;
+  options.title = scenario + ", seed " + std::to_string(seed_run.seed);
+  try {
+    std::vector<std::string> written = render::plotTrajectories((plots / "trajectories").string(), ground_truth, aligned,
+                                                                "posyaw-aligned (whole run)", options);
+    const std::vector<std::string> errors = render::plotErrorOverTime((plots / "ate").string(), ate, "ATE translation (m)", options);
+    written.insert(written.end(), errors.begin(), errors.end());
+    for (const std::string& w : written) seed_run.plots.push_back(fs::relative(w, out).string());
+  } catch (const std::exception& e) {
+    seed_run.notes.push_back(std::string("no plots: ") + e.what());
+  }
 }
 
 }  // namespace
@@ -112,14 +145,15 @@ ScenarioRun runScenario(sim::Scenario scenario, const ScenarioRunOptions& option
     fs::create_directories(folder / "estimates");
     fs::create_directories(folder / "metrics");
     scenario.seed = seed;
-    log(scenario.name + " seed " + std::to_string(seed) + ": simulating " + std::to_string(scenario.duration) + " s");
+    log(scenario.name + " seed " + std::to_string(seed) + ": simulating up to " + std::to_string(static_cast<long>(scenario.duration)) + " s");
     const RecordedRun recorded = recordRun(scenario, folder.string());
     seed_run.summary = recorded.summary;
     log(describe(scenario, recorded));
     const msg::Dataset dataset = msg::readDataset(folder.string());
     const std::vector<msg::PoseStamped> ground_truth = msg::readTum((folder / "ground_truth.tum").string());
+    std::vector<Plotted> plotted;
     for (const estimator::OdometryConfig& config : variants) {
-      VariantScore s = scoreVariant(dataset, ground_truth, config, seed, folder, options.scoring);
+      VariantScore s = scoreVariant(dataset, ground_truth, config, seed, folder, options.scoring, plotted);
       char line[256];
       if (s.ok)
         std::snprintf(line, sizeof(line), "  %-22s ATE_t %.3f m  ATE_r %.2f deg  RTE_t %.3f m  ATE_z %.3f m  (%.1f s)",
@@ -128,6 +162,19 @@ ScenarioRun runScenario(sim::Scenario scenario, const ScenarioRunOptions& option
         std::snprintf(line, sizeof(line), "  %-22s FAILED: %s", s.variant.c_str(), s.error.c_str());
       log(line);
       seed_run.scores.push_back(std::move(s));
+    }
+    if (options.plots && !plotted.empty()) makePlots(seed_run, plotted, ground_truth, scenario.name, out);
+    if (options.video) {
+      const std::string video = "seed-" + std::to_string(seed) + "/video.mp4";
+      log("  rendering " + video);
+      try {
+        const render::VideoResult r = render::renderVideo(folder.string(), (fs::path(out) / video).string(), *options.video,
+                                                          std::string(CORAL_SOURCE_DIR) + "/models/spot_like.xml");
+        seed_run.video = video;
+        for (const std::string& note : r.notes) seed_run.notes.push_back("video: " + note);
+      } catch (const std::exception& e) {
+        seed_run.notes.push_back(std::string("no video: ") + e.what());
+      }
     }
     for (const VariantScore& s : seed_run.scores) {
       csv += scenario.name;

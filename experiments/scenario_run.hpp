@@ -5,6 +5,8 @@
 //   OUT/seed-<N>/                   the run folder of `coral sim` (dataset, ground truth, summary.json)
 //   OUT/seed-<N>/estimates/<v>.tum  each variant's trajectory (TUM)
 //   OUT/seed-<N>/metrics/<v>.json   its full scores (eval/metrics_report), <v>.errors.csv per-pose errors
+//   OUT/seed-<N>/plots/             top-down and side views of every variant (posyaw-aligned), ATE over time
+//   OUT/seed-<N>/video.mp4          the rendered run (with ScenarioRunOptions::video)
 //   OUT/metrics.csv                 one row per seed and variant (what `coral ablate` reads back)
 //   OUT/report.md                   the tables
 #include <cstdint>
@@ -15,6 +17,7 @@
 
 #include "estimator/odometry_methods.hpp"
 #include "eval/trajectory_metrics.hpp"
+#include "render/run_video.hpp"
 #include "sim/scenario.hpp"
 #include "sim/simulation.hpp"
 
@@ -26,6 +29,8 @@ struct ScenarioRunOptions {
   std::optional<double> duration;                   // overrides the scenario's time limit
   eval::TrajectoryMetricsOptions scoring;           // posyaw alignment, 0.02 s association (rpg toolbox)
   std::function<void(const std::string&)> log;      // progress lines (optional)
+  bool plots = true;                                // trajectory and ATE plots per seed (gnuplot)
+  std::optional<render::VideoRequest> video;        // render seed-<N>/video.mp4 when set
 };
 
 struct VariantScore {
@@ -46,6 +51,9 @@ struct SeedRun {
   std::string folder;
   sim::RunSummary summary;
   std::vector<VariantScore> scores;
+  std::vector<std::string> plots;  // images written, relative to the run's output folder (PNG and SVG)
+  std::string video;               // relative path of the video, when rendered
+  std::vector<std::string> notes;  // what could not be made (a plot, the video) and why
 };
 
 struct ScenarioRun {
