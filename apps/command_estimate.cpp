@@ -1,12 +1,13 @@
-// coral estimate: dataset -> one odometry method -> DIR/<method>.tum (the body pose at each radar frame)
-// and DIR/<method>.log.json (what the method made of the data).
+// coral estimate: dataset -> one odometry method (with its ablation switches) -> DIR/<variant>.tum (the
+// body pose at each radar frame) and DIR/<variant>.log.json (what the method made of the data).
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "apps/command.hpp"
-#include "estimator/ekf_rio.hpp"
-#include "messages/csv.hpp"
+#include "estimator/odometry.hpp"
 #include "messages/dataset.hpp"
 #include "messages/tum_writer.hpp"
 
@@ -15,91 +16,74 @@ namespace fs = std::filesystem;
 namespace coral::app {
 namespace {
 
-std::string quoted(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
+struct EstimateArgs {
+  std::string dataset, method, out, ransac, dof, contact;
+  bool force = false;
+};
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
 }
 
-std::string number(double value) {
-  std::string out;
-  msg::appendNumber(out, value);
-  return out;
-}
-
-void writeText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out.flush()) throw std::runtime_error("cannot write " + path.string());
-}
-
-int estimateEkfRio(const msg::Dataset& dataset, const fs::path& out) {
-  estimator::EkfRioOptions options;
-  options.imu = estimator::imuNoiseFromMetadata(dataset.meta, dataset.directory);
-  estimator::EkfRioRun run;
+int runEstimate(const EstimateArgs& a) {
+  estimator::AblationSwitches switches;
+  if (!a.ransac.empty()) switches.ransac = estimator::parseRansac(a.ransac);
+  if (!a.dof.empty()) switches.orientation = estimator::parseOrientation(a.dof);
+  if (!a.contact.empty()) switches.contact = estimator::parseContact(a.contact);
+  const estimator::OdometryConfig config = estimator::odometryConfig(a.method, switches);
+  const msg::Dataset dataset = msg::readDataset(a.dataset);
+  prepareOutput(a.out, a.force);
+  estimator::OdometryRun run;
   try {
-    run = estimator::runEkfRio(dataset, options);
-  } catch (const estimator::EkfDivergence& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
+    run = estimator::runOdometry(dataset, config);
+  } catch (const estimator::OdometryDivergence& e) {
+    std::fprintf(stderr, "error: %s: %s\n", estimator::variantName(config).c_str(), e.what());
     return kExitFailed;
   }
-  msg::writeTum((out / "ekf-rio.tum").string(), run.poses);
-  std::string log = "{\n  \"method\": \"ekf-rio\",\n  \"dataset\": " + quoted(dataset.directory) + ",\n";
-  log += "  \"rest\": {\"t_begin\": " + number(run.rest.t_begin) + ", \"t_end\": " + number(run.rest.t_end) + "},\n";
-  log += "  \"poses\": " + std::to_string(run.poses.size()) + ",\n";
-  log += "  \"scans\": " + std::to_string(run.scans) + ",\n";
-  log += "  \"accepted\": " + std::to_string(run.accepted) + ",\n";
-  log += "  \"zero_velocity\": " + std::to_string(run.zero_velocity) + ",\n";
-  log += "  \"gated\": " + std::to_string(run.gated) + ",\n";
-  log += "  \"no_estimate\": " + std::to_string(run.no_estimate) + ",\n";
-  log += "  \"no_estimate_reasons\": {";
-  bool first = true;
-  for (const auto& [reason, count] : run.no_estimate_reasons)
-    log += std::string(first ? "" : ", ") + quoted(reason) + ": " + std::to_string(count), first = false;
-  log += "},\n  \"before_start\": " + std::to_string(run.before_start) + ",\n";
-  log += "  \"ignored_imu\": " + std::to_string(run.ignored_imu) + "\n}\n";
-  writeText(out / "ekf-rio.log.json", log);
-  std::printf("ekf-rio: %ld scans: %ld updates accepted, %ld zero-velocity, %ld gated out, %ld without an estimate, "
-              "%ld before the rest period\nwrote %s\n",
-              run.scans, run.accepted, run.zero_velocity, run.gated, run.no_estimate, run.before_start,
-              (out / "ekf-rio.tum").c_str());
+  const fs::path tum = fs::path(a.out) / (run.variant + ".tum");
+  msg::writeTum(tum.string(), run.poses);
+  nlohmann::json log;
+  log["method"] = config.method;
+  log["variant"] = run.variant;
+  log["ransac"] = estimator::toString(config.ransac);
+  log["optimisation"] = estimator::toString(config.orientation);
+  log["contact"] = estimator::toString(config.contact);
+  log["dataset"] = dataset.directory;
+  log["poses"] = run.poses.size();
+  for (const auto& [what, n] : run.counts) log["counts"][what] = n;
+  log["dropped"] = nlohmann::json::object();
+  for (const auto& [why, n] : run.dropped) log["dropped"][why] = n;
+  log["seconds"] = run.seconds;
+  if (!run.frame_seconds.empty()) {
+    log["frame_ms"]["median"] = 1e3 * percentile(run.frame_seconds, 0.5);
+    log["frame_ms"]["p95"] = 1e3 * percentile(run.frame_seconds, 0.95);
+  }
+  const fs::path log_path = fs::path(a.out) / (run.variant + ".log.json");
+  std::ofstream(log_path) << log.dump(2) << '\n';
+  std::printf("%s: %zu poses in %.2f s", run.variant.c_str(), run.poses.size(), run.seconds);
+  for (const auto& [what, n] : run.counts) std::printf(", %s %ld", what.c_str(), n);
+  std::printf("\nwrote %s and %s\n", tum.c_str(), log_path.c_str());
   return 0;
 }
-
-// The methods by name (paper Table II); each writes DIR/<name>.tum and DIR/<name>.log.json.
-struct Method {
-  const char* name;
-  int (*run)(const msg::Dataset&, const fs::path&);
-};
-const Method kMethods[] = {
-    {"ekf-rio", estimateEkfRio},
-};
 
 }  // namespace
 
 Command addEstimateCommand(CLI::App& app) {
   auto* cli = app.add_subcommand("estimate", "run an odometry method on a dataset and write its trajectory (TUM)");
-  struct Args {
-    std::string dataset, method, out;
-    bool force = false;
-  };
-  auto args = std::make_shared<Args>();
-  std::vector<std::string> names;
-  for (const Method& m : kMethods) names.push_back(m.name);
+  auto args = std::make_shared<EstimateArgs>();
   cli->add_option("dataset", args->dataset, "dataset folder (coral sim's output, or converted real data)")->required();
-  cli->add_option("--method", args->method, "odometry method")->required()->check(CLI::IsMember(names));
+  cli->add_option("--method", args->method, "ekf-rio, mono, radar, leg or coral")
+      ->required()
+      ->check(CLI::IsMember(estimator::methodNames()));
+  cli->add_option("--ransac", args->ransac, "ablation: the ego-velocity RANSAC")->check(CLI::IsMember({"single", "decoupled"}));
+  cli->add_option("--dof", args->dof, "ablation: the graph's optimisation")->check(CLI::IsMember({"4dof", "6dof"}));
+  cli->add_option("--contact", args->contact, "ablation: the leg velocity's contact model")
+      ->check(CLI::IsMember({"point", "rolling"}));
   cli->add_option("--out", args->out, "output folder, new or empty")->required();
   cli->add_flag("--force", args->force, "write into a folder that already holds results");
-  return {cli, [args] {
-            const msg::Dataset dataset = msg::readDataset(args->dataset);
-            prepareOutput(args->out, args->force);
-            for (const Method& m : kMethods)
-              if (args->method == m.name) return m.run(dataset, args->out);
-            return kExitBadInput;  // unreachable: CLI11 checked the name
-          }};
+  return {cli, [args] { return runEstimate(*args); }};
 }
 
 }  // namespace coral::app

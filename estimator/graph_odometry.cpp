@@ -16,6 +16,12 @@ double metadataValue(const msg::DatasetMetadata& meta, const std::string& direct
   throw msg::DatasetError(directory + "/metadata.yaml", 0, "sensors." + key, "missing (the graph's noise model needs it)");
 }
 
+// A reason without its figures ("too few inliers (3)" -> "too few inliers"), so the counts group.
+std::string withoutFigures(const std::string& reason) {
+  const std::size_t open = reason.rfind(" (");
+  return open == std::string::npos ? reason : reason.substr(0, open);
+}
+
 }  // namespace
 
 GraphOdometryResult runGraphOdometry(const msg::Dataset& dataset, const OdometryConfig& config,
@@ -63,7 +69,7 @@ GraphOdometryResult runGraphOdometry(const msg::Dataset& dataset, const Odometry
       }
       const Eigen::Vector3d up_B = attitude.R_WB().conjugate() * Eigen::Vector3d::UnitZ();
       const LegVelocityResult leg = legs.estimate(joints, *contact, attitude.omega_B(), up_B);
-      if (!leg.estimate) ++result.leg_dropped[leg.reason];
+      if (!leg.estimate) ++result.leg_dropped[withoutFigures(leg.reason)];
       graph.addLegVelocity(joints.t, leg.estimate ? std::optional<VelocityMeasurement>(
                                                         VelocityMeasurement{leg.estimate->v_B, leg.estimate->covariance})
                                                   : std::nullopt);
@@ -78,13 +84,13 @@ GraphOdometryResult runGraphOdometry(const msg::Dataset& dataset, const Odometry
           const EgoVelocity body = toBody(*ego.estimate, R_BR, meta.T_BR.translation, attitude.omega_B());
           radar = VelocityMeasurement{body.velocity, body.covariance};
         } else {
-          ++result.radar_dropped[ego.reason];
+          ++result.radar_dropped[withoutFigures(ego.reason)];
         }
       }
       const msg::PoseStamped pose = graph.addFrame(scan.t, attitude.R_WB(), radar);
       result.frame_seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       if (!pose.position.allFinite() || !pose.orientation.coeffs().allFinite())
-        throw std::runtime_error("the estimate diverged (non-finite pose) at t = " + std::to_string(scan.t) + " s");
+        throw GraphDivergence("the estimate diverged (non-finite pose) at t = " + std::to_string(scan.t) + " s");
       result.poses.push_back(pose);
     }
   }

@@ -7,6 +7,7 @@
 // rest period (attitude and gyro bias); poses are the body's, one per radar frame, in the odometry frame
 // (the first frame's position at the origin, yaw 0, roll and pitch from gravity).
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,12 @@ struct GraphOdometryResult {
   std::vector<double> frame_seconds;          // wall time of each radar frame (ego-velocity + solve)
 };
 
-// Throws std::runtime_error when the dataset cannot start an estimate (no rest period, no radar frame after
+class GraphDivergence : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Throws GraphDivergence on a non-finite pose, std::runtime_error when the dataset cannot start an estimate (no rest period, no radar frame after
 // it) and msg::DatasetError for metadata it needs and lacks (the noise figures).
 GraphOdometryResult runGraphOdometry(const msg::Dataset& dataset, const OdometryConfig& config,
                                      GraphOdometryOptions options = {});

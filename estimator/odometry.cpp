@@ -15,7 +15,12 @@ OdometryRun runOdometry(const msg::Dataset& dataset, const OdometryConfig& confi
     EkfRioOptions options;
     options.imu = imuNoiseFromMetadata(dataset.meta, dataset.directory);
     options.ego_velocity.ransac = config.ransac;
-    EkfRioRun ekf = runEkfRio(dataset, options);
+    EkfRioRun ekf;
+    try {
+      ekf = runEkfRio(dataset, options);
+    } catch (const EkfDivergence& e) {
+      throw OdometryDivergence(e.what());
+    }
     run.poses = std::move(ekf.poses);
     run.counts = {{"radar scans", ekf.scans},
                   {"radar updates accepted", ekf.accepted},
@@ -26,7 +31,12 @@ OdometryRun runOdometry(const msg::Dataset& dataset, const OdometryConfig& confi
                   {"IMU samples ignored", ekf.ignored_imu}};
     for (const auto& [reason, n] : ekf.no_estimate_reasons) run.dropped["radar: " + reason] = n;
   } else {
-    GraphOdometryResult graph = runGraphOdometry(dataset, config);
+    GraphOdometryResult graph;
+    try {
+      graph = runGraphOdometry(dataset, config);
+    } catch (const GraphDivergence& e) {
+      throw OdometryDivergence(e.what());
+    }
     run.poses = std::move(graph.poses);
     const SlidingWindowStats& s = graph.stats;
     run.counts = {{"radar frames", s.frames},

@@ -2,6 +2,7 @@
 // Every method of odometry_methods.hpp run over a dataset through one call, so `coral estimate`,
 // `coral run` and the tests treat EKF-RIO and the graph methods alike.
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,8 +21,14 @@ struct OdometryRun {
   double seconds = 0.0;                        // wall time of the whole run
 };
 
-// Throws msg::DatasetError (metadata the method needs), std::runtime_error (no rest period to start from, a
-// diverged estimate).
+// The estimate stopped being finite: the method failed on this data (not bad input).
+class OdometryDivergence : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Throws msg::DatasetError (metadata the method needs), OdometryDivergence, std::runtime_error (no rest
+// period to start from, no radar frame after it).
 OdometryRun runOdometry(const msg::Dataset& dataset, const OdometryConfig& config);
 
 }  // namespace coral::estimator

@@ -206,7 +206,9 @@ void SlidingWindowOdometry::solve() {
   }
 
   ceres::Solver::Options solver_options;
-  solver_options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;  // ~100 unknowns: dense is fastest
+  // The window is a chain (each state meets only its neighbours): sparse Cholesky is 3-4 times faster than
+  // dense at 10 states (bench_odometry: coral median 1.67 -> 0.46 ms per frame).
+  solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   solver_options.max_num_iterations = options_.max_iterations;
   solver_options.num_threads = 1;
   solver_options.logging_type = ceres::SILENT;
