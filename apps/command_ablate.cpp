@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "apps/command.hpp"
+#include "estimator/odometry_methods.hpp"
 #include "eval/result_table.hpp"
 #include "experiments/ablation.hpp"
 #include "experiments/process_pool.hpp"
@@ -85,8 +86,13 @@ Command addAblateCommand(CLI::App& app) {
                 const std::uint64_t seed = scenario.seed + k;
                 const std::string folder = (fs::path(out) / "runs" / (scenario.name + "-" + std::to_string(seed))).string();
                 experiments::Job job;
-                job.argv = {self, "run", path, "--seed", std::to_string(seed), "--methods",
-                            joined(experiments::ablationVariants()), "--out", folder, "--quiet"};
+                // The methods with their own switches (never a scenario's), and the ablation variants.
+                std::vector<std::string> variants;
+                for (const std::string& v : experiments::ablationVariants())
+                  if (std::find(estimator::methodNames().begin(), estimator::methodNames().end(), v) == estimator::methodNames().end())
+                    variants.push_back(v);
+                job.argv = {self, "run", path, "--seed", std::to_string(seed), "--methods", joined(estimator::methodNames()),
+                            "--variants", joined(variants), "--out", folder, "--quiet"};
                 if (args->duration) {
                   job.argv.push_back("--duration");
                   job.argv.push_back(std::to_string(*args->duration));

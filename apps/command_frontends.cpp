@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "apps/command.hpp"
+#include "estimator/attitude_filter.hpp"
 #include "estimator/leg_kinematics.hpp"
 #include "estimator/leg_velocity.hpp"
 #include "estimator/radar_ego_velocity.hpp"
@@ -59,12 +60,6 @@ std::optional<Eigen::Vector3d> gyroAt(const std::vector<msg::ImuSample>& imu, do
   const auto b = bracket(imu, t, [](const msg::ImuSample& s) { return s.t; });
   if (!b) return std::nullopt;
   return (1.0 - b->second) * imu[b->first].gyro + b->second * imu[b->first + 1].gyro;
-}
-
-std::optional<Eigen::Quaterniond> attitudeAt(const std::vector<msg::PoseStamped>& poses, double t) {
-  const auto b = bracket(poses, t, [](const msg::PoseStamped& s) { return s.t; });
-  if (!b) return std::nullopt;
-  return poses[b->first].orientation.normalized().slerp(b->second, poses[b->first + 1].orientation.normalized());
 }
 
 // Squared errors per axis and the reasons for missing estimates, over one front-end's samples.
@@ -142,7 +137,7 @@ void writeJson(const std::string& path, const std::string& run, const std::vecto
   out << "{\n  \"run\": ";
   jsonString(out, run);
   out << ",\n  \"truth\": \"ground_truth.csv body-frame velocity (vbx, vby, vbz), linearly interpolated\",\n"
-         "  \"leg_up_direction\": \"ground-truth attitude\",\n  \"axes\": \"body frame x y z\",\n";
+         "  \"leg_up_direction\": \"IMU attitude filter\",\n  \"axes\": \"body frame x y z\",\n";
   group("radar", radar, false);
   group("leg", leg, false);
   group("leg_per_stance_foot", feet, true);
@@ -207,14 +202,14 @@ int runFrontends(const std::string& run_dir, const std::string& json) {
     feet[4 + m].name = leg[m].name + " per foot, touchdown";
   }
   const double contact_tolerance = 0.5 / data.meta.contact_rate;
+  // The up direction for the rolling term from the IMU's attitude filter, as the estimators get it.
+  const estimator::AttitudeTrajectory attitude(data.imu, data.meta.T_BI);
   for (const msg::JointState& js : data.joints) {
     const auto v_true = truthVelocityAt(truth, js.t);
     const auto omega_B = omegaAt(js.t);
-    const auto q_WB = attitudeAt(data.ground_truth, js.t);
-    if (!v_true || !omega_B || !q_WB) continue;
+    if (!v_true || !omega_B || js.t < attitude.begin()) continue;
     const msg::ContactState* contact = estimator::contactAt(data.contacts, js.t, contact_tolerance);
-    // The up direction for the rolling term: from the ground-truth attitude for now.
-    const Eigen::Vector3d up_B = q_WB->conjugate() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d up_B = attitude.R_WB(js.t).conjugate() * Eigen::Vector3d::UnitZ();
     for (int m = 0; m < 2; ++m) {
       if (!contact) {
         leg[m].miss("no contact sample at the joint time");
@@ -239,7 +234,7 @@ int runFrontends(const std::string& run_dir, const std::string& json) {
   std::printf("  %-36s %8s %8s %8s %8s   %s\n", "RMSE m/s", "x", "y", "z", "norm", "no estimate");
   std::printf(" radar ego-velocity (%zu scans, body frame via T_BR and the gyro)\n", data.radar.size());
   for (const ErrorTally& e : radar) printTally(e);
-  std::printf(" leg velocity (%zu joint samples; rolling term's up direction from the GROUND-TRUTH attitude)\n",
+  std::printf(" leg velocity (%zu joint samples; rolling term's up direction from the IMU attitude filter)\n",
               data.joints.size());
   for (const ErrorTally& e : leg) printTally(e);
   for (const ErrorTally& e : feet) printTally(e);

@@ -36,6 +36,7 @@ Command addRunCommand(CLI::App& app) {
     std::optional<std::uint64_t> seed;
     unsigned seeds = 1;
     std::optional<double> duration;
+    std::string ransac, dof, contact;
     bool force = false, quiet = false, video = false, no_plots = false;
     std::optional<double> video_start, video_end;
   };
@@ -46,6 +47,10 @@ Command addRunCommand(CLI::App& app) {
   cli->add_option("--variants", args->variants,
                   "more variants, a method with ablation switches: e.g. coral-6dof, radar-single, leg-point "
                   "(switches: single|decoupled, 4dof|6dof, point|rolling)");
+  cli->add_option("--ransac", args->ransac, "for every method that uses the radar (default: the scenario's, else each method's)")
+      ->check(CLI::IsMember({"single", "decoupled"}));
+  cli->add_option("--dof", args->dof, "for every graph method")->check(CLI::IsMember({"4dof", "6dof"}));
+  cli->add_option("--contact", args->contact, "for every method that uses the legs")->check(CLI::IsMember({"point", "rolling"}));
   auto* seed = cli->add_option("--seed", args->seed, "run this one seed (default: the scenario's)");
   cli->add_option("--seeds", args->seeds, "run K seeds: the scenario's seed and the K-1 after it")
       ->check(CLI::Range(1u, 1000u))
@@ -61,10 +66,32 @@ Command addRunCommand(CLI::App& app) {
   return {cli, [args] {
             const sim::Scenario scenario = sim::loadScenario(args->scenario);
             experiments::ScenarioRunOptions options;
+            // Methods and switches: the command line's; when it names no methods, the scenario's `estimate:`
+            // section's (with the command line's switches over the section's).
+            const sim::EstimateSpec& spec = scenario.estimate;
             std::vector<std::string> names = splitList(args->methods);
-            if (names.empty()) names = estimator::methodNames();
-            for (const std::string& v : splitList(args->variants)) names.push_back(v);
-            for (const std::string& name : names) options.variants.push_back(estimator::parseVariant(name));
+            const bool from_scenario = names.empty();
+            std::string ransac = args->ransac, dof = args->dof, contact = args->contact;
+            if (from_scenario) {
+              for (std::size_t k = 0; k < spec.methods.size(); ++k) {
+                try {
+                  estimator::odometryConfig(spec.methods[k]);
+                } catch (const std::invalid_argument& e) {
+                  throw sim::ScenarioError(scenario.file + ":" + std::to_string(spec.method_marks[k].line) + ":" +
+                                           std::to_string(spec.method_marks[k].column) + ": key 'methods': " + e.what());
+                }
+              }
+              names = spec.methods.empty() ? estimator::methodNames() : spec.methods;
+              if (ransac.empty()) ransac = spec.ransac;
+              if (dof.empty()) dof = spec.dof;
+              if (contact.empty()) contact = spec.contact;
+            }
+            estimator::AblationSwitches switches;
+            if (!ransac.empty()) switches.ransac = estimator::parseRansac(ransac);
+            if (!dof.empty()) switches.orientation = estimator::parseOrientation(dof);
+            if (!contact.empty()) switches.contact = estimator::parseContact(contact);
+            for (const std::string& name : names) options.variants.push_back(estimator::odometryConfigWhereApplicable(name, switches));
+            for (const std::string& v : splitList(args->variants)) options.variants.push_back(estimator::parseVariant(v));
             if (args->seed) options.seeds = {*args->seed};
             else
               for (unsigned k = 0; k < args->seeds; ++k) options.seeds.push_back(scenario.seed + k);

@@ -52,6 +52,14 @@ OdometryConfig odometryConfig(const std::string& method, const AblationSwitches&
   return c;
 }
 
+OdometryConfig odometryConfigWhereApplicable(const std::string& method, const AblationSwitches& switches) {
+  OdometryConfig c = defaults(method);
+  if (switches.ransac && c.use_radar) c.ransac = *switches.ransac;
+  if (switches.orientation && method != "ekf-rio") c.orientation = *switches.orientation;
+  if (switches.contact && c.use_leg) c.contact = *switches.contact;
+  return c;
+}
+
 std::string toString(EgoVelocityRansac ransac) { return ransac == EgoVelocityRansac::Single ? "single" : "decoupled"; }
 std::string toString(OrientationModel orientation) { return orientation == OrientationModel::FourDof ? "4dof" : "6dof"; }
 std::string toString(ContactModel contact) { return contact == ContactModel::Point ? "point" : "rolling"; }

@@ -37,6 +37,9 @@ struct AblationSwitches {
 // A method's configuration with the switches applied. Throws std::invalid_argument for an unknown name, or
 // a switch the method has no use for (contact for `radar`/`mono`/`ekf-rio`, RANSAC for `leg`, DoF for `ekf-rio`).
 OdometryConfig odometryConfig(const std::string& method, const AblationSwitches& switches = {});
+// The same, applying only the switches the method has a use for (a scenario's or `coral run`'s switches
+// for all its methods at once).
+OdometryConfig odometryConfigWhereApplicable(const std::string& method, const AblationSwitches& switches);
 
 // The switch values as written on the command line and in files: single|decoupled, 4dof|6dof, point|rolling.
 // The parsers throw std::invalid_argument naming the accepted values.

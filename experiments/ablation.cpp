@@ -15,11 +15,13 @@ const std::vector<std::string>& ablationVariants() {
 }
 
 std::string paperSequence(const std::string& scenario) {
-  for (std::string_view s : eval::kPaperSequences) {
-    std::string lower(s);
-    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (scenario == lower) return std::string(s);
-  }
+  auto lower = [](std::string_view text) {
+    std::string out(text);
+    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+  };
+  for (std::string_view s : eval::kPaperSequences)
+    if (lower(scenario) == lower(s)) return std::string(s);
   return "";
 }
 

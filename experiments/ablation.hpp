@@ -17,7 +17,7 @@ namespace coral::experiments {
 // (decoupled/6-DoF) and leg-point (Leg without rolling contact).
 const std::vector<std::string>& ablationVariants();
 
-// The paper's name of a scenario ("stair" -> "Stair"), or "" when it is none of the six sequences.
+// The paper's name of a scenario in any case ("stair", "Stair" -> "Stair"), or "" when it is none of the six.
 std::string paperSequence(const std::string& scenario);
 
 struct ScenarioScores {

@@ -231,6 +231,27 @@ TEST_P(BadScenario, GivesOneLineErrorWithFileLineAndKey) {
 INSTANTIATE_TEST_SUITE_P(Files, BadScenario, ::testing::ValuesIn(kBadCases),
                          [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.file); });
 
+// The estimators a run uses: names and switches as text, each name's place kept for `coral run`'s errors.
+TEST(Scenario, ReadsTheEstimateSection) {
+  const std::string head = "name: e\nseed: 1\nduration: 5\nspeed: 0.8\nroute: {width: 1.8, segments: [straight: {length: 5}]}\n";
+  const Scenario sc = parseScenario(head + "estimate:\n  methods: [coral, leg]\n  ransac: single\n  contact: point\n", "e.yaml");
+  EXPECT_EQ(sc.estimate.methods, (std::vector<std::string>{"coral", "leg"}));
+  ASSERT_EQ(sc.estimate.method_marks.size(), 2u);
+  EXPECT_EQ(sc.estimate.method_marks[1].line, 7);
+  EXPECT_EQ(sc.estimate.ransac, "single");
+  EXPECT_EQ(sc.estimate.dof, "");
+  EXPECT_EQ(sc.estimate.contact, "point");
+  try {
+    parseScenario(head + "estimate: {dof: 5dof}\n", "e.yaml");
+    FAIL() << "a bad switch was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("e.yaml:6:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'dof'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parseScenario(head + "estimate: {methods: []}\n", "e.yaml"), ScenarioError);
+  EXPECT_THROW(parseScenario(head + "estimate: {window: 3}\n", "e.yaml"), ScenarioError);
+}
+
 TEST(Scenario, EveryBadFileIsTested) {
   std::set<std::string> tested;
   for (const BadCase& c : kBadCases) tested.insert(c.file);
