@@ -20,16 +20,26 @@ namespace coral::app {
 
 namespace {
 
-const std::vector<std::string> kSequences = {"stair", "under", "narrow", "trail", "garage", "building"};
+const std::vector<std::string> kSequences = {"sequences/stair", "sequences/under", "sequences/narrow",
+                                             "sequences/trail", "sequences/garage", "sequences/building"};
 
-// A scenario argument is a YAML path, or a name looked up in scenarios/sequences, scenarios/stress, scenarios/.
+// A scenario argument is a YAML path, or a name under scenarios/ without ".yaml" ("stairs",
+// "sequences/trail", "stress/ice"); a bare name found both in scenarios/ and in one of its subfolders
+// (`trail` is a short scenario and a sequence) is ambiguous and an error.
 std::string scenarioPath(const std::string& name) {
-  if (fs::exists(name)) return name;
-  for (const char* folder : {"scenarios/sequences/", "scenarios/stress/", "scenarios/"}) {
-    const fs::path p = fs::path(CORAL_SOURCE_DIR) / (std::string(folder) + name + ".yaml");
-    if (fs::exists(p)) return p.string();
+  if (fs::exists(name) && fs::is_regular_file(name)) return name;
+  const fs::path root = fs::path(CORAL_SOURCE_DIR) / "scenarios";
+  std::vector<std::string> found;
+  for (const char* folder : {"", "sequences/", "stress/"}) {
+    const fs::path p = root / (std::string(folder) + name + ".yaml");
+    if (fs::exists(p)) found.push_back(p.string());
   }
-  throw std::runtime_error("scenario '" + name + "': no such file, nor scenarios/{sequences,stress,}/" + name + ".yaml");
+  if (found.size() == 1) return found.front();
+  if (found.empty())
+    throw std::runtime_error("scenario '" + name + "': no such file, nor scenarios/{,sequences/,stress/}" + name + ".yaml");
+  std::string list;
+  for (const std::string& f : found) list += (list.empty() ? "" : ", ") + fs::relative(f, CORAL_SOURCE_DIR).string();
+  throw std::runtime_error("scenario '" + name + "' is ambiguous (" + list + "): name the folder, e.g. sequences/" + name);
 }
 
 void writeText(const fs::path& path, const std::string& text) {
@@ -58,7 +68,7 @@ Command addAblateCommand(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   cli->add_option("--scenarios", args->scenarios,
-                  "scenario files or names (default: the six sequences stair, under, narrow, trail, garage, building)")
+                  "scenario files or names under scenarios/ (stairs, sequences/trail, stress/ice; default: the six sequences)")
       ->delimiter(',');
   cli->add_option("--seeds", args->seeds, "seeds per scenario (the scenario's and the ones after it)")->check(CLI::Range(1u, 1000u));
   cli->add_option("--jobs", args->jobs, "parallel processes (default: all cores)")->check(CLI::Range(1, 256));

@@ -43,6 +43,8 @@ OdometryRun runOdometry(const msg::Dataset& dataset, const OdometryConfig& confi
                   {"radar velocity factors", s.radar_factors},
                   {"leg factors", s.leg_factors},
                   {"intervals without leg data", s.leg_gaps},
+                  {"radar velocities rejected by the cross-check", s.radar_rejected},
+                  {"leg factors rejected by the cross-check", s.leg_rejected},
                   {"solver iterations", s.solver_iterations},
                   {"solver failures", s.solver_failures}};
     for (const auto& [reason, n] : graph.radar_dropped) run.dropped["radar: " + reason] = n;

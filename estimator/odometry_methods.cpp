@@ -83,9 +83,10 @@ ContactModel parseContact(const std::string& text) {
 std::string variantName(const OdometryConfig& config) {
   const OdometryConfig base = defaults(config.method);
   std::string name = config.method;
-  if (config.use_radar && config.ransac != base.ransac) name += "-" + toString(config.ransac);
-  if (config.method != "ekf-rio" && config.orientation != base.orientation) name += "-" + toString(config.orientation);
-  if (config.use_leg && config.contact != base.contact) name += "-" + toString(config.contact);
+  auto add = [&name](const std::string& part) { name.append(1, '-').append(part); };
+  if (config.use_radar && config.ransac != base.ransac) add(toString(config.ransac));
+  if (config.method != "ekf-rio" && config.orientation != base.orientation) add(toString(config.orientation));
+  if (config.use_leg && config.contact != base.contact) add(toString(config.contact));
   return name;
 }
 

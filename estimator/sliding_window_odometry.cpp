@@ -86,7 +86,26 @@ msg::PoseStamped SlidingWindowOdometry::addFrame(double t, const Eigen::Quaterni
   auto state = std::make_unique<State>();
   state->t = t;
   state->R_rp = rollPitchOf(attitude_WB.normalized().toRotationMatrix());
-  if (radar && options_.use_radar) {
+  bool use_radar = radar && options_.use_radar;
+  bool use_leg_interval = true;
+  if (use_radar && options_.use_leg && options_.cross_check_gate > 0.0 && leg_measurement_ && !leg_gap_ &&
+      !states_.empty()) {
+    const Eigen::Vector3d difference = radar->v_B - leg_measurement_->v_B;
+    Eigen::Matrix3d S = radar->covariance + leg_measurement_->covariance;
+    S.diagonal() += options_.radar_velocity_floor.cwiseAbs2() +
+                    Eigen::Vector3d::Constant(options_.leg_velocity_floor * options_.leg_velocity_floor);
+    if (difference.dot(S.ldlt().solve(difference)) > options_.cross_check_gate) {
+      const Eigen::Map<const Eigen::Vector3d> v_previous(states_.back()->v);
+      if ((radar->v_B - v_previous).norm() > (leg_measurement_->v_B - v_previous).norm()) {
+        use_radar = false;
+        ++stats_.radar_rejected;
+      } else {
+        use_leg_interval = false;
+        ++stats_.leg_rejected;
+      }
+    }
+  }
+  if (use_radar) {
     state->radar.reset(RadarVelocityFactor::Create(radar->v_B, sqrtInformation(radar->covariance,
                                                                                options_.radar_velocity_floor)));
     ++stats_.radar_factors;
@@ -138,7 +157,7 @@ msg::PoseStamped SlidingWindowOdometry::addFrame(double t, const Eigen::Quaterni
     interval->velocity_walk.reset(RandomWalkFactor::Create(options_.velocity_random_walk, dt));
     interval->radar_bias_walk.reset(RandomWalkFactor::Create(options_.radar_bias_random_walk, dt));
     interval->leg_bias_walk.reset(RandomWalkFactor::Create(options_.leg_bias_random_walk, dt));
-    if (options_.use_leg) {
+    if (options_.use_leg && use_leg_interval) {
       if (!leg_gap_ && leg_.duration() > 0.0) {
         const Eigen::Matrix3d L_leg = sqrtInformation(leg_.covariance(), Eigen::Vector3d::Constant(options_.leg_velocity_floor * dt));
         if (model == OrientationModel::FourDof)

@@ -62,6 +62,13 @@ struct SlidingWindowOptions {
   // (a bus filling the radar's view; a slipping foot).
   double radar_loss_scale = 2.0;
   double leg_loss_scale = 2.0;
+  // Cross-check of the two velocity sensors at each frame (coral only): when the radar's and the legs'
+  // body velocities disagree beyond this squared Mahalanobis distance (chi-square, 3 dof, 99.9 %: 16.27),
+  // the one farther from the previous state's velocity is left out of this frame (its radar velocity factor,
+  // or the interval's leg factor). Without it, a sensor that lies consistently for seconds (a clutter burst
+  // the RANSAC takes for a standstill, feet sliding on ice) can pull the window over to its side, whichever
+  // of the two robust losses is the cheaper to give up. 0 switches it off.
+  double cross_check_gate = 16.27;
   // s: a leg measurement is held until the next one; held longer (no stance foot, encoders dropped) the
   // interval gets no leg factor.
   double max_leg_hold = 0.05;
@@ -78,6 +85,8 @@ struct SlidingWindowStats {
   long radar_factors = 0;     // frames with a radar velocity
   long leg_factors = 0;       // intervals with a leg factor
   long leg_gaps = 0;          // intervals without one (leg measurements missing for longer than max_leg_hold)
+  long radar_rejected = 0;    // radar velocities left out by the cross-check (the legs disagreed, and were right)
+  long leg_rejected = 0;      // leg factors left out by the cross-check
   long solver_iterations = 0;
   long solver_failures = 0;   // solves Ceres reported as failed (the state then keeps its prediction)
 };
