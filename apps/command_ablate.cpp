@@ -103,6 +103,7 @@ Command addAblateCommand(CLI::App& app) {
                     variants.push_back(v);
                 job.argv = {self, "run", path, "--seed", std::to_string(seed), "--methods", joined(estimator::methodNames()),
                             "--variants", joined(variants), "--out", folder, "--quiet"};
+                if (args->force) job.argv.push_back("--force");  // runs of an earlier, interrupted ablate
                 if (args->duration) {
                   job.argv.push_back("--duration");
                   job.argv.push_back(std::to_string(*args->duration));
