@@ -52,10 +52,10 @@ struct EkfRioOptions {
   ImuNoise imu;
   double gravity = kStandardGravity;  // m/s^2, along world -z
   // m/s^2/sqrt(Hz), added in quadrature to the accelerometer's white noise: the footfalls shake a legged
-  // trunk far beyond a datasheet's noise figure, and a 100 Hz IMU samples the shaking. Measured on the
-  // six recorded short scenarios: the recorded accelerometer, integrated with the true attitude, misses
-  // the true velocity by ~0.1 m/s after 1 s (0.03 horizontally, 0.1 vertically). With the datasheet
-  // figure alone the filter trusts its IMU too much and gates the radar out for good within seconds.
+  // trunk beyond a datasheet's noise figure. Chosen when the simulated IMU sampled instants (aliasing the
+  // footfalls: the filter then gated the radar out for good within seconds on the datasheet figure alone);
+  // with the IMU's mean-over-period samples it matters little (ATE_t on the recorded stairs 0.150 m without,
+  // 0.168 with; trail 0.194 without, 0.163 with) and is kept as the model of a trotting trunk.
   double trunk_vibration_density = 0.1;
   RadarEgoVelocityOptions ego_velocity = [] {
     RadarEgoVelocityOptions o;
