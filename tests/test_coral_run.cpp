@@ -1,0 +1,50 @@
+// `coral run` end to end on a short run: the folder it writes, reading its metrics back, and its exit
+// codes on bad input (unknown method, a used output folder, a bad variant).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "experiments/scenario_run.hpp"
+
+namespace coral {
+namespace {
+
+namespace fs = std::filesystem;
+
+int coral(const std::string& arguments) {
+  const int status = std::system((std::string(CORAL_BINARY) + " " + arguments + " > /dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(CoralRun, WritesTheRunFolderAndItsMetricsReadBack) {
+  const fs::path out = fs::temp_directory_path() / ("coral_test_run_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const std::string scenario = std::string(CORAL_SOURCE_DIR) + "/scenarios/stairs.yaml";
+  ASSERT_EQ(coral("run " + scenario + " --duration 5 --methods leg,coral --variants radar-6dof --out " + out.string()), 0);
+  for (const char* file : {"report.md", "metrics.csv", "seed-3/ground_truth.tum", "seed-3/estimates/leg.tum",
+                           "seed-3/estimates/coral.tum", "seed-3/estimates/radar-6dof.tum", "seed-3/metrics/coral.json",
+                           "seed-3/plots/trajectories_top.png", "seed-3/plots/ate.svg"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  std::string name;
+  const auto scores = experiments::readMetricsCsv((out / "metrics.csv").string(), &name);
+  EXPECT_EQ(name, "stairs");
+  ASSERT_EQ(scores.size(), 3u);
+  for (const auto& s : scores) {
+    EXPECT_TRUE(s.ok) << s.variant << ": " << s.error;
+    EXPECT_GT(s.poses, 50u);
+    EXPECT_LT(s.ate_t, 1.0) << s.variant;
+  }
+  // The same folder again is refused (nothing already written is lost), and accepted with --force.
+  EXPECT_EQ(coral("run " + scenario + " --duration 2 --methods leg --out " + out.string()), 2);
+  EXPECT_TRUE(fs::exists(out / "seed-3/estimates/coral.tum"));
+  // Bad methods and variants are bad input, found before anything is simulated.
+  EXPECT_EQ(coral("run " + scenario + " --methods legs --out " + out.string() + "-a"), 2);
+  EXPECT_EQ(coral("run " + scenario + " --variants radar-point --out " + out.string() + "-b"), 2);
+  EXPECT_FALSE(fs::exists(out.string() + "-a"));
+}
+
+}  // namespace
+}  // namespace coral
