@@ -11,6 +11,7 @@ add_library(coral_estimator
   odometry_methods.cpp
   radar_ego_velocity.cpp
   sliding_window_odometry.cpp
+  so3.cpp
 )
 target_include_directories(coral_estimator PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(coral_estimator PUBLIC coral_messages Eigen3::Eigen Ceres::ceres)

@@ -1,4 +1,5 @@
 #include "estimator/attitude_filter.hpp"
+#include "estimator/so3.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,13 +8,6 @@
 
 namespace coral::estimator {
 namespace {
-
-// exp of the rotation vector phi (rad), as a unit quaternion.
-Eigen::Quaterniond rotationExp(const Eigen::Vector3d& phi) {
-  const double angle = phi.norm();
-  if (angle < 1e-12) return Eigen::Quaterniond(1.0, 0.5 * phi.x(), 0.5 * phi.y(), 0.5 * phi.z()).normalized();
-  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, phi / angle));
-}
 
 // Per-axis sums of a window, shifted by its first sample so the variance does not cancel.
 struct WindowStats {
@@ -90,14 +84,14 @@ void AttitudeFilter::add(const msg::ImuSample& sample) {
   const double dt = sample.t - t_;
   const Eigen::Vector3d omega_I = sample.gyro - gyro_bias_I_;
   // Gyro: the mean of the two rates (exact for a rate linear in time about a fixed axis).
-  q_WI_ = (q_WI_ * rotationExp(0.5 * (omega_I_ + omega_I) * dt)).normalized();
+  q_WI_ = (q_WI_ * expQuaternion(0.5 * (omega_I_ + omega_I) * dt)).normalized();
   // Mahony's proportional term: e = f x up_I turns the predicted up (world +z seen in I) toward the
   // measured specific force's direction; weighted down as |f| departs from g.
   const double f = sample.accel.norm();
   const double weight = std::max(0.0, 1.0 - std::abs(f - options_.gravity) / options_.accel_band);
   if (weight > 0.0) {
     const Eigen::Vector3d up_I = q_WI_.conjugate() * Eigen::Vector3d::UnitZ();
-    q_WI_ = (q_WI_ * rotationExp(options_.gain * weight * dt * (sample.accel / f).cross(up_I))).normalized();
+    q_WI_ = (q_WI_ * expQuaternion(options_.gain * weight * dt * (sample.accel / f).cross(up_I))).normalized();
   }
   omega_I_ = omega_I;
   t_ = sample.t;

@@ -1,4 +1,5 @@
 #include "estimator/ekf_rio.hpp"
+#include "estimator/so3.hpp"
 
 #include <Eigen/Cholesky>
 #include <cmath>
@@ -9,25 +10,6 @@ namespace {
 using Vector15 = Eigen::Matrix<double, 15, 1>;
 constexpr int kP = 0, kV = 3, kTheta = 6, kBa = 9, kBg = 12;  // error-state blocks
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
-
-Eigen::Quaterniond rotationExp(const Eigen::Vector3d& phi) {
-  const double angle = phi.norm();
-  if (angle < 1e-12) return Eigen::Quaterniond(1.0, 0.5 * phi.x(), 0.5 * phi.y(), 0.5 * phi.z()).normalized();
-  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, phi / angle));
-}
-
-// Right Jacobian of SO(3): Exp(phi + d) = Exp(phi) Exp(J_r(phi) d) to first order.
-Eigen::Matrix3d rightJacobian(const Eigen::Vector3d& phi) {
-  const double a = phi.norm();
-  const Eigen::Matrix3d k = skew(phi);
-  if (a < 1e-6) return Eigen::Matrix3d::Identity() - 0.5 * k + k * k / 6.0;
-  return Eigen::Matrix3d::Identity() - (1.0 - std::cos(a)) / (a * a) * k + (a - std::sin(a)) / (a * a * a) * k * k;
-}
 
 double positiveSetting(const msg::DatasetMetadata& meta, const std::string& directory, const std::string& key) {
   for (const auto& [name, value] : meta.sensors)
@@ -58,7 +40,7 @@ EkfRioState EkfRioState::boxplus(const Vector15& dx) const {
   EkfRioState x = *this;
   x.p_WI += dx.segment<3>(kP);
   x.v_W += dx.segment<3>(kV);
-  x.q_WI = (q_WI * rotationExp(dx.segment<3>(kTheta))).normalized();
+  x.q_WI = (q_WI * expQuaternion(dx.segment<3>(kTheta))).normalized();
   x.b_a += dx.segment<3>(kBa);
   x.b_g += dx.segment<3>(kBg);
   return x;
@@ -73,18 +55,18 @@ EkfRioState EkfRioState::boxplus(const Vector15& dx) const {
 EkfRioState propagateImu(const EkfRioState& x, const Eigen::Vector3d& gyro_I, const Eigen::Vector3d& accel_I,
                          double dt, double gravity, EkfRioCovariance* F) {
   const Eigen::Vector3d w = gyro_I - x.b_g, a = accel_I - x.b_a, g(0.0, 0.0, -gravity);
-  const Eigen::Quaterniond half = rotationExp(0.5 * w * dt);
+  const Eigen::Quaterniond half = expQuaternion(0.5 * w * dt);
   const Eigen::Matrix3d R_mid = (x.q_WI * half).toRotationMatrix();
   const Eigen::Vector3d acc_W = R_mid * a + g;
   EkfRioState next = x;
   next.p_WI = x.p_WI + x.v_W * dt + 0.5 * acc_W * dt * dt;
   next.v_W = x.v_W + acc_W * dt;
-  next.q_WI = (x.q_WI * rotationExp(w * dt)).normalized();
+  next.q_WI = (x.q_WI * expQuaternion(w * dt)).normalized();
   if (F) {
     F->setIdentity();
     const Eigen::Matrix3d dv_dtheta = -R_mid * skew(a) * half.conjugate().toRotationMatrix() * dt;
     const Eigen::Matrix3d dv_dba = -R_mid * dt;
-    const Eigen::Matrix3d dv_dbg = R_mid * skew(a) * rightJacobian(0.5 * w * dt) * (0.5 * dt * dt);
+    const Eigen::Matrix3d dv_dbg = R_mid * skew(a) * rightJacobianSO3(0.5 * w * dt) * (0.5 * dt * dt);
     F->block<3, 3>(kP, kV) = Eigen::Matrix3d::Identity() * dt;
     F->block<3, 3>(kP, kTheta) = 0.5 * dt * dv_dtheta;
     F->block<3, 3>(kP, kBa) = 0.5 * dt * dv_dba;
@@ -92,8 +74,8 @@ EkfRioState propagateImu(const EkfRioState& x, const Eigen::Vector3d& gyro_I, co
     F->block<3, 3>(kV, kTheta) = dv_dtheta;
     F->block<3, 3>(kV, kBa) = dv_dba;
     F->block<3, 3>(kV, kBg) = dv_dbg;
-    F->block<3, 3>(kTheta, kTheta) = rotationExp(-w * dt).toRotationMatrix();
-    F->block<3, 3>(kTheta, kBg) = -rightJacobian(w * dt) * dt;
+    F->block<3, 3>(kTheta, kTheta) = expQuaternion(-w * dt).toRotationMatrix();
+    F->block<3, 3>(kTheta, kBg) = -rightJacobianSO3(w * dt) * dt;
   }
   return next;
 }

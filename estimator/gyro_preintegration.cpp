@@ -5,22 +5,6 @@
 
 namespace coral::estimator {
 
-Eigen::Matrix3d expSO3(const Eigen::Vector3d& phi) {
-  const double angle = phi.norm();
-  if (angle < 1e-12) return Eigen::Matrix3d::Identity();
-  return Eigen::AngleAxisd(angle, phi / angle).toRotationMatrix();
-}
-
-Eigen::Matrix3d rightJacobianSO3(const Eigen::Vector3d& phi) {
-  const double angle = phi.norm();
-  Eigen::Matrix3d hat;
-  hat << 0, -phi.z(), phi.y(), phi.z(), 0, -phi.x(), -phi.y(), phi.x(), 0;
-  if (angle < 1e-6) return Eigen::Matrix3d::Identity() - 0.5 * hat;
-  const double a2 = angle * angle;
-  return Eigen::Matrix3d::Identity() - (1.0 - std::cos(angle)) / a2 * hat +
-         (angle - std::sin(angle)) / (a2 * angle) * hat * hat;
-}
-
 void GyroPreintegration::integrate(const Eigen::Vector3d& omega_B, double dt) {
   if (!(dt > 0.0)) return;
   const Eigen::Vector3d phi = omega_B * dt;

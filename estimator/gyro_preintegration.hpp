@@ -12,11 +12,9 @@
 #include <Eigen/Core>
 #include <vector>
 
-namespace coral::estimator {
+#include "estimator/so3.hpp"
 
-// SO(3) exponential and its right Jacobian (Forster et al. 2017, eq. 8), for any rotation vector.
-Eigen::Matrix3d expSO3(const Eigen::Vector3d& phi);
-Eigen::Matrix3d rightJacobianSO3(const Eigen::Vector3d& phi);
+namespace coral::estimator {
 
 class GyroPreintegration {
  public:

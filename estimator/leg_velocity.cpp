@@ -1,4 +1,5 @@
 #include "estimator/leg_velocity.hpp"
+#include "estimator/so3.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -7,12 +8,6 @@
 
 namespace coral::estimator {
 namespace {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d S;
-  S << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return S;
-}
 
 double sensorFigure(const msg::DatasetMetadata& meta, const std::string& path, const std::string& key) {
   for (const auto& [name, value] : meta.sensors)

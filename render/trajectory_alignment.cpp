@@ -1,5 +1,7 @@
 #include "render/trajectory_alignment.hpp"
 
+#include "estimator/so3.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -20,16 +22,12 @@ msg::PoseStamped poseAt(const std::vector<msg::PoseStamped>& poses, double t) {
   return p;
 }
 
-double yawOf(const Eigen::Quaterniond& q) {
-  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
-}
-
 std::vector<msg::PoseStamped> alignAtFirstPose(const std::vector<msg::PoseStamped>& estimate,
                                                const std::vector<msg::PoseStamped>& ground_truth) {
   if (estimate.empty()) return {};
   const msg::PoseStamped truth = poseAt(ground_truth, estimate.front().t);
   // T_align = (R_z(dyaw), p_truth - R_z(dyaw) p_est0): position and yaw of the first pose onto the truth.
-  const Eigen::Quaterniond R(Eigen::AngleAxisd(yawOf(truth.orientation) - yawOf(estimate.front().orientation),
+  const Eigen::Quaterniond R(Eigen::AngleAxisd(estimator::yawOf(truth.orientation.toRotationMatrix()) - estimator::yawOf(estimate.front().orientation.toRotationMatrix()),
                                                Eigen::Vector3d::UnitZ()));
   const Eigen::Vector3d p = truth.position - R * estimate.front().position;
   std::vector<msg::PoseStamped> aligned = estimate;

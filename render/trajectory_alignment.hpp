@@ -15,9 +15,6 @@ namespace coral::render {
 // first and last pose outside their span. `poses` sorted by t and not empty.
 msg::PoseStamped poseAt(const std::vector<msg::PoseStamped>& poses, double t);
 
-// Yaw (rad) of R_WB: the heading of the body's x axis about world z.
-double yawOf(const Eigen::Quaterniond& R_WB);
-
 // `estimate` moved by the position-and-yaw transform that puts its first pose on ground_truth at that time.
 std::vector<msg::PoseStamped> alignAtFirstPose(const std::vector<msg::PoseStamped>& estimate,
                                                const std::vector<msg::PoseStamped>& ground_truth);

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "estimator/ekf_rio.hpp"
+#include "estimator/so3.hpp"
 #include "messages/dataset.hpp"
 #include "messages/tum_writer.hpp"
 #include "sensors/sensor_suite.hpp"
@@ -222,11 +223,6 @@ msg::Dataset record(const std::string& scenario, double duration, const fs::path
   return msg::readDataset(dir.string());
 }
 
-double yaw(const Eigen::Quaterniond& q) {
-  const Eigen::Matrix3d R = q.toRotationMatrix();
-  return std::atan2(R(1, 0), R(0, 0));
-}
-
 TEST(EkfRio, StaysOnARecordedStairRun) {
   const fs::path dir = fs::temp_directory_path() / ("coral_ekf_rio_stairs_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -245,7 +241,7 @@ TEST(EkfRio, StaysOnARecordedStairRun) {
   };
   const msg::PoseStamped first = truth(run.poses.front().t);
   const Eigen::Matrix3d R_align =
-      Eigen::AngleAxisd(yaw(first.orientation) - yaw(run.poses.front().orientation), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      Eigen::AngleAxisd(yawOf(first.orientation.toRotationMatrix()) - yawOf(run.poses.front().orientation.toRotationMatrix()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d t_align = first.position - R_align * run.poses.front().position;
   double sum = 0.0;
   Eigen::Vector3d error = Eigen::Vector3d::Zero();

@@ -5,6 +5,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "estimator/so3.hpp"
+
 namespace coral::estimator {
 
 template <typename T>
@@ -40,11 +42,5 @@ struct QuaternionRotation {
     return Eigen::Map<const Eigen::Quaternion<T>>(q).toRotationMatrix();
   }
 };
-
-// Z-Y-X decomposition R = R_z(yaw) R_rp; yaw(R_z(a) M) = a + yaw(M), which makes the 4-DoF yaw factor linear.
-inline double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
-inline Eigen::Matrix3d rollPitchOf(const Eigen::Matrix3d& R) {
-  return Eigen::AngleAxisd(-yawOf(R), Eigen::Vector3d::UnitZ()).toRotationMatrix() * R;
-}
 
 }  // namespace coral::estimator
