@@ -10,6 +10,6 @@ target_link_libraries(bench_leg_velocity PRIVATE coral_estimator benchmark::benc
 add_executable(bench_eval bench_eval.cpp)
 target_link_libraries(bench_eval PRIVATE coral_eval benchmark::benchmark)
 add_executable(bench_render bench_render.cpp)
-target_link_libraries(bench_render PRIVATE coral_render coral_sensors coral_sim benchmark::benchmark)
+target_link_libraries(bench_render PRIVATE coral_experiments benchmark::benchmark)
 add_executable(bench_odometry bench_odometry.cpp)
-target_link_libraries(bench_odometry PRIVATE coral_estimator coral_sensors coral_sim benchmark::benchmark)
+target_link_libraries(bench_odometry PRIVATE coral_experiments benchmark::benchmark)

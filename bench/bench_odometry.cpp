@@ -9,10 +9,8 @@
 #include <map>
 
 #include "estimator/graph_odometry.hpp"
-#include "sensors/sensor_suite.hpp"
+#include "experiments/record_run.hpp"
 #include "sim/scenario.hpp"
-#include "sim/simulation.hpp"
-#include "sim/world.hpp"
 
 namespace {
 
@@ -27,15 +25,7 @@ const coral::msg::Dataset& dataset(const std::string& name) {
   const fs::path out = fs::temp_directory_path() / ("coral_bench_odometry_" + name);
   fs::remove_all(out);
   fs::create_directories(out);
-  coral::sim::World world(scenario, kRoot + "/models/spot_like.xml");
-  coral::sim::Simulation simulation(world);
-  {
-    coral::sensors::SensorSuite sensors(world, coral::sensors::sensorOptions(scenario), out.string(),
-                                        kRoot + "/models/spot_like.urdf");
-    simulation.run(scenario.duration, out.string(), {},
-                   [&](mjData* d, const coral::sim::StepStart& s) { sensors.observe(d, s); });
-    sensors.flush();
-  }
+  coral::experiments::recordRun(scenario, out.string());
   return cache.emplace(name, coral::msg::readDataset(out.string())).first->second;
 }
 

@@ -12,10 +12,8 @@
 
 #include "render/run_renderer.hpp"
 #include "render/video_writer.hpp"
-#include "sensors/sensor_suite.hpp"
+#include "experiments/record_run.hpp"
 #include "sim/scenario.hpp"
-#include "sim/simulation.hpp"
-#include "sim/world.hpp"
 
 namespace {
 
@@ -33,11 +31,7 @@ struct SimulatedRun {
     fs::create_directories(dir);
     sim::Scenario scenario = sim::loadScenario(kRoot + "/scenarios/actors.yaml");
     scenario.duration = 3.0;
-    sim::World world(scenario, kRoot + "/models/spot_like.xml");
-    sim::Simulation simulation(world);
-    sensors::SensorSuite suite(world, sensors::sensorOptions(scenario), dir, kRoot + "/models/spot_like.urdf");
-    simulation.run(scenario.duration, dir, {}, [&](mjData* d, const sim::StepStart& s) { suite.observe(d, s); });
-    suite.flush();
+    experiments::recordRun(scenario, dir);
     run = render::readRunRecording(dir);
     run.estimates.push_back({"coral", run.dataset.ground_truth});  // one more path to draw
   }

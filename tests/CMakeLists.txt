@@ -26,12 +26,12 @@ coral_test(test_trajectory_metrics coral_eval coral_sim)  # coral_sim: a real gr
 target_compile_definitions(test_trajectory_metrics PRIVATE CORAL_BINARY="$<TARGET_FILE:coral>")  # `coral eval` end to end
 add_dependencies(test_trajectory_metrics coral)
 coral_test(test_result_tables coral_eval)
-coral_test(test_leg_kinematics coral_estimator coral_sensors coral_sim)
-coral_test(test_leg_velocity coral_estimator coral_sensors coral_sim)
-coral_test(test_attitude_filter coral_estimator coral_sensors coral_sim)
-coral_test(test_ekf_rio coral_estimator coral_sensors coral_sim)
+coral_test(test_leg_kinematics coral_experiments)
+coral_test(test_leg_velocity coral_experiments)
+coral_test(test_attitude_filter coral_experiments)
+coral_test(test_ekf_rio coral_experiments)
 # Off-screen rendering, video and plots (render/): a short run simulated in the test, then rendered.
-coral_test(test_render coral_render coral_sensors coral_sim)
+coral_test(test_render coral_experiments)
 coral_test(test_plots coral_render)
 # The paper's six sequences (routes against Table I) and the stress scenarios (walked to the end).
 coral_test(test_sequences coral_sim)

@@ -10,11 +10,9 @@
 #include <random>
 
 #include "estimator/attitude_filter.hpp"
+#include "experiments/record_run.hpp"
 #include "messages/dataset.hpp"
-#include "sensors/sensor_suite.hpp"
 #include "sim/scenario.hpp"
-#include "sim/simulation.hpp"
-#include "sim/world.hpp"
 
 namespace {
 
@@ -146,12 +144,8 @@ fs::path tempDir(const std::string& name) {
 // A recorded run: the stair scenario's first 10 s (standing, then the flight up), simulated here.
 msg::Dataset record(const std::string& scenario, double duration, const fs::path& dir) {
   sim::Scenario sc = sim::loadScenario(kRoot + "/scenarios/" + scenario + ".yaml");
-  sim::World world(sc, kRoot + "/models/spot_like.xml");
-  sim::Simulation simulation(world);
-  {
-    sensors::SensorSuite suite(world, sensors::sensorOptions(sc), dir.string(), kRoot + "/models/spot_like.urdf");
-    simulation.run(duration, dir.string(), {}, [&](mjData* d, const sim::StepStart& s) { suite.observe(d, s); });
-  }
+  sc.duration = duration;
+  experiments::recordRun(sc, dir.string());
   return msg::readDataset(dir.string());
 }
 

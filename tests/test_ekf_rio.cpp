@@ -13,12 +13,10 @@
 
 #include "estimator/ekf_rio.hpp"
 #include "estimator/so3.hpp"
+#include "experiments/record_run.hpp"
 #include "messages/dataset.hpp"
 #include "messages/tum_writer.hpp"
-#include "sensors/sensor_suite.hpp"
 #include "sim/scenario.hpp"
-#include "sim/simulation.hpp"
-#include "sim/world.hpp"
 
 namespace {
 
@@ -214,12 +212,8 @@ TEST(EkfRio, FollowsAKnownTrajectoryFromANoiseFreeImuAndIdealRadar) {
 // A recorded run: the stair scenario's first 8 s (standing, then up the first flight), simulated here.
 msg::Dataset record(const std::string& scenario, double duration, const fs::path& dir) {
   sim::Scenario sc = sim::loadScenario(kRoot + "/scenarios/" + scenario + ".yaml");
-  sim::World world(sc, kRoot + "/models/spot_like.xml");
-  sim::Simulation simulation(world);
-  {
-    sensors::SensorSuite suite(world, sensors::sensorOptions(sc), dir.string(), kRoot + "/models/spot_like.urdf");
-    simulation.run(duration, dir.string(), {}, [&](mjData* d, const sim::StepStart& s) { suite.observe(d, s); });
-  }
+  sc.duration = duration;
+  experiments::recordRun(sc, dir.string());
   return msg::readDataset(dir.string());
 }
 

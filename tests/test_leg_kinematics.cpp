@@ -12,12 +12,10 @@
 #include <string>
 
 #include "estimator/leg_kinematics.hpp"
+#include "experiments/record_run.hpp"
 #include "messages/csv.hpp"
 #include "messages/dataset.hpp"
-#include "sensors/sensor_suite.hpp"
 #include "sim/scenario.hpp"
-#include "sim/simulation.hpp"
-#include "sim/world.hpp"
 
 namespace fs = std::filesystem;
 
@@ -27,18 +25,14 @@ namespace {
 const std::string kSource = CORAL_SOURCE_DIR;
 const std::string kUrdf = kSource + "/models/spot_like.urdf";
 
-// Simulates the first `duration` s of a scenario with its sensors into a fresh temp folder (as `coral sim`).
+// Records the first `duration` s of a scenario into a fresh temp folder, as `coral sim` does.
 std::string simulate(const std::string& scenario_name, double duration) {
   sim::Scenario scenario = sim::loadScenario(kSource + "/scenarios/" + scenario_name + ".yaml");
   scenario.duration = duration;
   const std::string out = ::testing::TempDir() + "test_leg_kinematics_" + scenario_name;
   fs::remove_all(out);
   fs::create_directories(out);
-  sim::World world(scenario, kSource + "/models/spot_like.xml");
-  sim::Simulation simulation(world);
-  sensors::SensorSuite sensors(world, sensors::sensorOptions(scenario), out, kUrdf);
-  simulation.run(scenario.duration, out, {}, [&](mjData* d, const sim::StepStart& s) { sensors.observe(d, s); });
-  sensors.flush();
+  experiments::recordRun(scenario, out);
   return out;
 }
 

@@ -11,10 +11,8 @@
 #include "render/run_renderer.hpp"
 #include "render/trajectory_alignment.hpp"
 #include "render/video_writer.hpp"
-#include "sensors/sensor_suite.hpp"
+#include "experiments/record_run.hpp"
 #include "sim/scenario.hpp"
-#include "sim/simulation.hpp"
-#include "sim/world.hpp"
 
 namespace {
 
@@ -45,11 +43,7 @@ class RenderTest : public ::testing::Test {
     fs::create_directories(dir_);
     sim::Scenario scenario = sim::loadScenario(kRoot + "/scenarios/actors.yaml");
     scenario.duration = 3.0;
-    sim::World world(scenario, kRobot);
-    sim::Simulation simulation(world);
-    sensors::SensorSuite suite(world, sensors::sensorOptions(scenario), dir_, kRoot + "/models/spot_like.urdf");
-    simulation.run(scenario.duration, dir_, {}, [&](mjData* d, const sim::StepStart& s) { suite.observe(d, s); });
-    suite.flush();
+    experiments::recordRun(scenario, dir_);
     const std::vector<msg::PoseStamped> truth = msg::readTum(dir_ + "/ground_truth.tum");
     fs::create_directories(dir_ + "/estimates");
     std::ofstream est(dir_ + "/estimates/coral.tum");
