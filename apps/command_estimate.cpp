@@ -1,6 +1,5 @@
 // coral estimate: dataset -> one odometry method (with its ablation switches) -> DIR/<variant>.tum (the
 // body pose at each radar frame) and DIR/<variant>.log.json (what the method made of the data).
-#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -20,12 +19,6 @@ struct EstimateArgs {
   std::string dataset, method, out, ransac, dof, contact;
   bool force = false;
 };
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
-}
 
 int runEstimate(const EstimateArgs& a) {
   estimator::AblationSwitches switches;
@@ -57,8 +50,8 @@ int runEstimate(const EstimateArgs& a) {
   for (const auto& [why, n] : run.dropped) log["dropped"][why] = n;
   log["seconds"] = run.seconds;
   if (!run.frame_seconds.empty()) {
-    log["frame_ms"]["median"] = 1e3 * percentile(run.frame_seconds, 0.5);
-    log["frame_ms"]["p95"] = 1e3 * percentile(run.frame_seconds, 0.95);
+    log["frame_ms"]["median"] = run.frameMilliseconds(0.5);
+    log["frame_ms"]["p95"] = run.frameMilliseconds(0.95);
   }
   const fs::path log_path = fs::path(a.out) / (run.variant + ".log.json");
   std::ofstream(log_path) << log.dump(2) << '\n';

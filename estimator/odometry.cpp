@@ -1,11 +1,20 @@
 #include "estimator/odometry.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "estimator/ekf_rio.hpp"
 #include "estimator/graph_odometry.hpp"
 
 namespace coral::estimator {
+
+double OdometryRun::frameMilliseconds(double quantile) const {
+  if (frame_seconds.empty()) return 0.0;
+  std::vector<double> sorted = frame_seconds;
+  const std::size_t k = std::min(sorted.size() - 1, static_cast<std::size_t>(quantile * static_cast<double>(sorted.size())));
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k), sorted.end());
+  return 1e3 * sorted[k];
+}
 
 OdometryRun runOdometry(const msg::Dataset& dataset, const OdometryConfig& config) {
   const auto start = std::chrono::steady_clock::now();

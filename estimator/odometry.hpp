@@ -19,6 +19,9 @@ struct OdometryRun {
   std::map<std::string, long> dropped;         // why measurements were dropped ("radar: too few inliers" -> n)
   std::vector<double> frame_seconds;           // wall time per radar frame (graph methods)
   double seconds = 0.0;                        // wall time of the whole run
+
+  // The given quantile (0.5: median) of the per-frame wall time, ms; 0 when no frame was timed.
+  double frameMilliseconds(double quantile) const;
 };
 
 // The estimate stopped being finite: the method failed on this data (not bad input).

@@ -33,12 +33,6 @@ std::string oneField(std::string text) {
   return text;
 }
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))];
-}
-
 // What the plots need of a scored variant: its trajectory aligned onto the truth, and its ATE over time.
 struct Plotted {
   render::NamedTrajectory aligned;
@@ -56,8 +50,8 @@ VariantScore scoreVariant(const msg::Dataset& dataset, const std::vector<msg::Po
     const estimator::OdometryRun run = estimator::runOdometry(dataset, config);
     score.seconds = run.seconds;
     score.poses = run.poses.size();
-    score.frame_median_ms = 1e3 * percentile(run.frame_seconds, 0.5);
-    score.frame_p95_ms = 1e3 * percentile(run.frame_seconds, 0.95);
+    score.frame_median_ms = run.frameMilliseconds(0.5);
+    score.frame_p95_ms = run.frameMilliseconds(0.95);
     const fs::path tum = folder / "estimates" / (score.variant + ".tum");
     msg::writeTum(tum.string(), run.poses);
     const eval::TrajectoryMetrics m = eval::scoreTrajectory(run.poses, ground_truth, scoring);
