@@ -144,7 +144,7 @@ ScenarioRun runScenario(sim::Scenario scenario, const ScenarioRunOptions& option
     seed_run.summary = recorded.summary;
     log(describe(scenario, recorded));
     const msg::Dataset dataset = msg::readDataset(folder.string());
-    const std::vector<msg::PoseStamped> ground_truth = msg::readTum((folder / "ground_truth.tum").string());
+    const std::vector<msg::PoseStamped>& ground_truth = dataset.ground_truth;  // read with the dataset
     std::vector<Plotted> plotted;
     for (const estimator::OdometryConfig& config : variants) {
       VariantScore s = scoreVariant(dataset, ground_truth, config, seed, folder, options.scoring, plotted);
