@@ -33,9 +33,9 @@
 // body per route segment ("static_segK", "static_segK_hfield"), drawn-only geoms in "static_drawn",
 // parked cars in "parkedN", actors in "actor_N". Static geoms never collide with each other: their
 // contype bit (kStaticContype) is in no static geom's conaffinity, while the robot's contype is
-// (sim/geom_groups.hpp). Excludes of each static body against those of nearby segments only save MuJoCo the
-// pair tests (MjcfBuilder::neighbourExcludes); one per pair of static bodies cost a load time quadratic in
-// their number: 53 s for 400 segments.
+// (sim/geom_groups.hpp). Excludes of each static body against those whose bounding boxes overlap its own only
+// save MuJoCo the pair tests (MjcfBuilder::overlapExcludes); one per pair of static bodies cost a load time
+// quadratic in their number: 53 s for 400 segments.
 #include "sim/world.hpp"
 
 #include "sim/mujoco_messages.hpp"
@@ -78,7 +78,10 @@ constexpr double kRampHfieldStep = 0.08;
 // Bodies of a world: MuJoCo 2.2's broad phase pairs them on mjData's stack, nbody^2 / 2 numbers (8 M, 64 MB
 // at the limit; a route of 1000 segments has about 1020 bodies).
 constexpr std::size_t kMaxBodies = 4000;
-constexpr int kExcludedSegments = 2;  // static bodies of segments this close in route order are excluded pairwise
+// m, added on every side of a static body's bounding box (the union of its geoms' bounding spheres) before
+// two are tested for overlap: MuJoCo's own boxes come from its bounding spheres, whose centres differ for
+// meshes, and an exclude too many costs nothing.
+constexpr double kExcludeMargin = 0.5;
 constexpr std::size_t kRobotBodies = 17;  // trunk, 4 x (hip, thigh, shank), imu_mount and a margin
 constexpr double kSpiralSeam = 0.002;        // m, largest step between neighbouring tilted boxes of a spiral
 constexpr double kSpiralStrip = 0.5;         // m, widest strip of a spiral's boxes across the route
@@ -332,6 +335,30 @@ class BuildProgress {
   Clock::time_point start_, last_;
 };
 
+// A geom's bounding sphere, as MuJoCo's broad phase sees it (geom_xpos, geom_rbound).
+struct Sphere {
+  Eigen::Vector3d centre;
+  double radius = 0.0;
+};
+
+// A static body's name and a sphere around its geoms' bounding spheres, for the excludes between static
+// bodies; `all` when the broad phase pairs it with every body (a height field's).
+struct BodyBounds {
+  std::string name;
+  Sphere sphere;
+  bool all = false;
+};
+
+// The sphere around the box of `spheres`, grown to hold each of them.
+Sphere enclosingSphere(const std::vector<Sphere>& spheres) {
+  Eigen::AlignedBox3d box;
+  const Eigen::Vector3d one = Eigen::Vector3d::Ones();
+  for (const Sphere& s : spheres) box.extend(s.centre - s.radius * one).extend(s.centre + s.radius * one);
+  Sphere out{box.center(), 0.0};
+  for (const Sphere& s : spheres) out.radius = std::max(out.radius, (s.centre - out.centre).norm() + s.radius);
+  return out;
+}
+
 class MjcfBuilder {
  public:
   MjcfBuilder(const Scenario& sc, const Route& route, const Actors& actors, const std::string& robot_file,
@@ -397,15 +424,15 @@ class MjcfBuilder {
       << "    <light name=\"sun\" directional=\"true\" castshadow=\"true\" pos=\"0 0 50\" "
          "dir=\"-0.3 -0.2 -1\" diffuse=\"0.6 0.6 0.6\" specular=\"0.1 0.1 0.1\"/>\n"
       << world_.str();
-    std::vector<std::pair<int, std::string>> statics = parked_bodies_;  // segment, name
+    std::vector<BodyBounds> statics = parked_bodies_;
     for (const StaticBody& b : bodies_) {
       if (b.geoms.empty()) continue;
       x << "    <body name=\"" << b.name << "\">\n" << kStaticInertial << b.geoms << "    </body>\n";
-      statics.emplace_back(b.segment, b.name);
+      statics.push_back({b.name, enclosingSphere(b.spheres), b.hfield});
     }
     x << "    <body name=\"static_drawn\">\n" << kStaticInertial << visual_.str() << "    </body>\n"
       << parked_.str() << actors_.mjcf() << "  </worldbody>\n"
-      << neighbourExcludes(std::move(statics))
+      << overlapExcludes(statics, nonColliding())
       << "  <keyframe>\n    <key name=\"start\"/>\n  </keyframe>\n"
       << "</mujoco>\n";
     return x.str();
@@ -414,23 +441,45 @@ class MjcfBuilder {
   // The contact bits already keep static geoms apart, but MuJoCo 2.2's collision step still pairs static
   // bodies whose boxes overlap and tests their geoms pair by pair: the Stair sequence stepped 2.2x slower
   // without excludes (10 s of it: 2.44 s against 1.09 s with every static pair excluded), the Under sequence
-  // (63 parked cars) 2.6x. Overlapping static bodies belong to segments close along the route (a segment's
-  // body, its height field's, the parked cars beside it), so each static body is excluded against the world
-  // and against every static body of the segments up to kExcludedSegments on: a list linear in the segments.
-  // An exclude is only a hint here, so a pair left out (a route that comes back on itself) costs time, never
-  // a contact.
-  static std::string neighbourExcludes(std::vector<std::pair<int, std::string>> statics) {
-    std::stable_sort(statics.begin(), statics.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
+  // (63 parked cars) 2.6x. Its broad phase boxes each body's geoms' bounding spheres along the principal
+  // axes of all the geoms' centres (mj_broadphase), which move with the robot; two boxes can overlap in some
+  // such frame only if their bodies' enclosing spheres are closer than sqrt(3) times their radii summed. So
+  // each static body is excluded against the world and against every static body that near: segments close
+  // along the route, and those where it comes back past itself (Stair's flights above one another, 4
+  // segments apart: excluding only segments up to 2 apart left 2 s of it at 3.45 G instructions in
+  // MuJoCo's step against 1.94 G with every static pair excluded). A body with a height field is paired
+  // with every body, so it is excluded against every static body. The list grows with the neighbours, not
+  // with the square of the bodies. Bodies without a colliding geom (`never`: the drawn-only one, the actors)
+  // are left out of the broad phase's boxes, but the world (its plane) and a height field's body are paired
+  // with every body, so they are excluded against those. An exclude is only a hint here: a pair left out
+  // costs time, never a contact.
+  static std::string overlapExcludes(const std::vector<BodyBounds>& statics, const std::vector<std::string>& never) {
     std::ostringstream x;
     x << "  <contact>\n";
+    auto exclude = [&x](const std::string& a, const std::string& b) {
+      x << "    <exclude body1=\"" << a << "\" body2=\"" << b << "\"/>\n";
+    };
+    for (const std::string& n : never) exclude("world", n);
     for (std::size_t i = 0; i < statics.size(); ++i) {
-      x << "    <exclude body1=\"world\" body2=\"" << statics[i].second << "\"/>\n";
-      for (std::size_t j = i + 1; j < statics.size() && statics[j].first - statics[i].first <= kExcludedSegments; ++j)
-        x << "    <exclude body1=\"" << statics[i].second << "\" body2=\"" << statics[j].second << "\"/>\n";
+      const Sphere& a = statics[i].sphere;
+      exclude("world", statics[i].name);
+      if (statics[i].all)
+        for (const std::string& n : never) exclude(statics[i].name, n);
+      for (std::size_t j = i + 1; j < statics.size(); ++j) {
+        const Sphere& b = statics[j].sphere;
+        const bool near = (a.centre - b.centre).norm() <= std::sqrt(3.0) * (a.radius + b.radius) + kExcludeMargin;
+        if (near || statics[i].all || statics[j].all) exclude(statics[i].name, statics[j].name);
+      }
     }
     x << "  </contact>\n";
     return x.str();
+  }
+
+  // Bodies none of whose geoms collide: the drawn-only one and the actors.
+  std::vector<std::string> nonColliding() const {
+    std::vector<std::string> names = {"static_drawn"};
+    for (std::size_t i = 0; i < actors_.size(); ++i) names.push_back(actors_.name(i));
+    return names;
   }
 
   std::vector<HeightField>& heightFields() { return hfields_; }
@@ -500,25 +549,28 @@ class MjcfBuilder {
   void openSegmentBody(int index, bool hfield = false) {
     const std::string name = "static_seg" + std::to_string(index) + (hfield ? "_hfield" : "");
     auto it = std::find_if(bodies_.begin(), bodies_.end(), [&](const StaticBody& b) { return b.name == name; });
-    if (it == bodies_.end()) it = bodies_.insert(bodies_.end(), StaticBody{name, index, std::string()});
+    if (it == bodies_.end()) it = bodies_.insert(bodies_.end(), StaticBody{name, std::string(), {}, hfield});
     current_ = static_cast<std::size_t>(std::distance(bodies_.begin(), it));
   }
-  // A geom element: to the current static body, or to the drawn-only body when it cannot collide.
-  void emit(const std::string& xml, const std::string& attrs) {
+  // A geom element with its bounding sphere: to the current static body, or to the drawn-only body when
+  // it cannot collide.
+  void emit(const std::string& xml, const std::string& attrs, const Sphere& bound) {
     if (attrs.find("contype=\"0\"") != std::string::npos) {
       visual_ << xml;
     } else {
-      bodies_.at(current_).geoms += xml;
+      StaticBody& body = bodies_.at(current_);
+      body.geoms += xml;
+      body.spheres.push_back(bound);
     }
   }
 
   void box(const std::string& name, const Footprint& f, double z_lo, double z_hi, const std::string& attrs) {
     if (z_hi - z_lo < 1e-6 || f.hx < 1e-6 || f.hy < 1e-6) return;
-    emit("      <geom name=\"" + name + "\" type=\"box\" pos=\"" +
-             v3(Eigen::Vector3d(f.centre.x(), f.centre.y(), 0.5 * (z_lo + z_hi))) + "\" size=\"" +
-             v3(Eigen::Vector3d(f.hx, f.hy, 0.5 * (z_hi - z_lo))) + "\" quat=\"" + quat(f.yaw) + "\" " + attrs +
-             "/>\n",
-         attrs);
+    const Eigen::Vector3d centre(f.centre.x(), f.centre.y(), 0.5 * (z_lo + z_hi));
+    const Eigen::Vector3d size(f.hx, f.hy, 0.5 * (z_hi - z_lo));
+    emit("      <geom name=\"" + name + "\" type=\"box\" pos=\"" + v3(centre) + "\" size=\"" + v3(size) +
+             "\" quat=\"" + quat(f.yaw) + "\" " + attrs + "/>\n",
+         attrs, {centre, size.norm()});
   }
 
   // A terrain solid over a footprint up to `top`: colliding tiles (at most kTileLength long) of the top
@@ -584,7 +636,14 @@ class MjcfBuilder {
     assets_ << "\" face=\"";
     for (std::size_t k = 0; k < faces.size(); ++k) assets_ << faces[k] << (k % 3 == 2 ? "  " : " ");
     assets_ << "\"/>\n";
-    emit("      <geom name=\"" + name + "\" type=\"mesh\" mesh=\"mesh_" + name + "\" " + attrs + "/>\n", attrs);
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& v : vertices) centre += v / static_cast<double>(vertices.size());
+    double radius = 0.0;
+    for (const Eigen::Vector3d& v : vertices) radius = std::max(radius, (v - centre).norm());
+    // MuJoCo centres a mesh on its volume's centroid, within `radius` of this centre: its bounding sphere
+    // is inside one of twice the radius.
+    emit("      <geom name=\"" + name + "\" type=\"mesh\" mesh=\"mesh_" + name + "\" " + attrs + "/>\n", attrs,
+         {centre, 2.0 * radius});
   }
 
   // The ground's friction where no patch lies: the scenario's, or rubber on concrete (touchdown_slip).
@@ -749,11 +808,11 @@ class MjcfBuilder {
     auto tilted = [&](double d0, double d1, const std::string& attrs) {
       const double dc = 0.5 * (d0 + d1);
       const Eigen::Vector2d xy = f.p0 + (um + dc * std::sin(g)) * f.t0;
-      emit("      <geom name=\"" + name() + "\" type=\"box\" pos=\"" +
-               v3(Eigen::Vector3d(xy.x(), xy.y(), zm - dc * std::cos(g))) + "\" size=\"" +
-               v3(Eigen::Vector3d(0.5 * (ub - ua) / std::cos(g), hw, 0.5 * (d1 - d0))) + "\" quat=\"" +
-               quat(f.h0, -g) + "\" " + attrs + "/>\n",
-           attrs);
+      const Eigen::Vector3d centre(xy.x(), xy.y(), zm - dc * std::cos(g));
+      const Eigen::Vector3d size(0.5 * (ub - ua) / std::cos(g), hw, 0.5 * (d1 - d0));
+      emit("      <geom name=\"" + name() + "\" type=\"box\" pos=\"" + v3(centre) + "\" size=\"" + v3(size) +
+               "\" quat=\"" + quat(f.h0, -g) + "\" " + attrs + "/>\n",
+           attrs, {centre, size.norm()});
     };
     tilted(0.0, kSlabDepth, terrainAttributes(m, Role::kSolid));
     // Down far enough (vertically, more than the piece's rise) to meet the filler.
@@ -792,11 +851,11 @@ class MjcfBuilder {
   void tiltedBox(const std::string& name, const Footprint& fp, double grade, double z_top, const std::string& attrs) {
     const double dc = 0.5 * kSlabDepth;
     const Eigen::Vector2d xy = fp.centre + dc * std::sin(grade) * Eigen::Vector2d(std::cos(fp.yaw), std::sin(fp.yaw));
-    emit("      <geom name=\"" + name + "\" type=\"box\" pos=\"" +
-             v3(Eigen::Vector3d(xy.x(), xy.y(), z_top - dc * std::cos(grade))) + "\" size=\"" +
-             v3(Eigen::Vector3d(fp.hx / std::cos(grade), fp.hy, dc)) + "\" quat=\"" + quat(fp.yaw, -grade) + "\" " +
-             attrs + "/>\n",
-         attrs);
+    const Eigen::Vector3d centre(xy.x(), xy.y(), z_top - dc * std::cos(grade));
+    const Eigen::Vector3d size(fp.hx / std::cos(grade), fp.hy, dc);
+    emit("      <geom name=\"" + name + "\" type=\"box\" pos=\"" + v3(centre) + "\" size=\"" + v3(size) +
+             "\" quat=\"" + quat(fp.yaw, -grade) + "\" " + attrs + "/>\n",
+         attrs, {centre, size.norm()});
   }
 
   // Stairs with open risers: a floor at the flight's lower end under the whole flight, and every tread
@@ -916,9 +975,10 @@ class MjcfBuilder {
     const Eigen::Vector2d xy = f.p0 + 0.5 * (ua + ub) * f.t0;
     const std::size_t previous = current_;
     openSegmentBody(f.index, /*hfield=*/true);  // a body with a height field collides with every body
-    emit("      <geom name=\"" + name + "\" type=\"hfield\" hfield=\"" + hf.name + "\" pos=\"" +
-             v3(Eigen::Vector3d(xy.x(), xy.y(), hmin)) + "\" quat=\"" + quat(f.h0) + "\" " + attrs + "/>\n",
-         attrs);
+    const Eigen::Vector3d origin(xy.x(), xy.y(), hmin);
+    emit("      <geom name=\"" + name + "\" type=\"hfield\" hfield=\"" + hf.name + "\" pos=\"" + v3(origin) +
+             "\" quat=\"" + quat(f.h0) + "\" " + attrs + "/>\n",
+         attrs, {origin, Eigen::Vector3d(0.5 * len, 0.5 * w, std::max(range, depth)).norm()});
     current_ = previous;
     hfields_.push_back(std::move(hf));
   }
@@ -1014,9 +1074,10 @@ class MjcfBuilder {
       cylinder("tree" + std::to_string(i), c, t.radius, c.z() + t.height, surroundAttributes("bark"));
       if (t.crown > 0.0) {
         const std::string attrs = surroundAttributes("leaves");
+        const Eigen::Vector3d crown(c.x(), c.y(), c.z() + t.height);
         emit("      <geom name=\"tree" + std::to_string(i) + "_crown\" type=\"sphere\" size=\"" + num(t.crown) +
-                 "\" pos=\"" + v3(Eigen::Vector3d(c.x(), c.y(), c.z() + t.height)) + "\" " + attrs + "/>\n",
-             attrs);
+                 "\" pos=\"" + v3(crown) + "\" " + attrs + "/>\n",
+             attrs, {crown, t.crown});
       }
     }
     for (std::size_t i = 0; i < s.parked_cars.size(); ++i) {
@@ -1025,7 +1086,9 @@ class MjcfBuilder {
       Eigen::Vector3d c = route_.toWorld(p.s, p.offset);
       if (std::abs(p.offset) > 0.5 * sc_.route.width) c.z() = plane_z_;  // off the route: on the ground
       const std::string name = "parked" + std::to_string(i);
-      parked_bodies_.emplace_back(rp.segment, name);
+      const ActorDimensions d = actorDimensions(p.type);
+      parked_bodies_.push_back(
+          {name, {c + Eigen::Vector3d(0.0, 0.0, 0.5 * d.height), 0.5 * Eigen::Vector3d(d.length, d.width, d.height).norm()}});
       parked_ << "    <body name=\"" << name << "\" pos=\"" << v3(c) << "\" quat=\"" << quat(rp.heading + p.yaw)
               << "\">\n"
               << actorGeomsXml(p.type, name, kSurroundingsGroup, kStaticContype, kStaticConaffinity)
@@ -1035,10 +1098,11 @@ class MjcfBuilder {
 
   void cylinder(const std::string& name, const Eigen::Vector3d& c, double radius, double z_top,
                 const std::string& attrs) {
-    emit("      <geom name=\"" + name + "\" type=\"cylinder\" size=\"" + num(radius) + " " +
-             num(0.5 * (z_top - bottom_)) + "\" pos=\"" +
-             v3(Eigen::Vector3d(c.x(), c.y(), 0.5 * (z_top + bottom_))) + "\" " + attrs + "/>\n",
-         attrs);
+    const Eigen::Vector3d centre(c.x(), c.y(), 0.5 * (z_top + bottom_));
+    const double half = 0.5 * (z_top - bottom_);
+    emit("      <geom name=\"" + name + "\" type=\"cylinder\" size=\"" + num(radius) + " " + num(half) +
+             "\" pos=\"" + v3(centre) + "\" " + attrs + "/>\n",
+         attrs, {centre, std::hypot(radius, half)});
   }
 
   const Scenario& sc_;
@@ -1054,14 +1118,15 @@ class MjcfBuilder {
   std::ostringstream world_;                                  // the plane
   struct StaticBody {
     std::string name;
-    int segment = 0;  // the route segment it belongs to
     std::string geoms;
+    std::vector<Sphere> spheres;  // its geoms' bounding spheres
+    bool hfield = false;          // a height field's body
   };
   std::vector<StaticBody> bodies_;                            // static bodies, in the order first opened
   std::size_t current_ = 0;
   std::ostringstream visual_;                                 // drawn-only geoms
   std::ostringstream parked_;                                 // parked cars (bodies of their own)
-  std::vector<std::pair<int, std::string>> parked_bodies_;    // segment, name of each parked car
+  std::vector<BodyBounds> parked_bodies_;                     // each parked car's body
   std::vector<HeightField> hfields_;
   std::unique_ptr<ValueNoise> noise_;
   int noise_segment_ = -1;

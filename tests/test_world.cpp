@@ -436,6 +436,40 @@ TEST(World, StaticGeomsAreKeptApartByContactBitsNotExcludes) {
   }
 }
 
+// Geom pairs MuJoCo's collision step tests (it asks mjcb_contactfilter about each one) whose bodies are both
+// static (welded to the world), with the robot at one place.
+int staticPairsTested = 0;
+int countStaticPairs(const mjModel* m, mjData*, int g1, int g2) {
+  if (m->body_weldid[m->geom_bodyid[g1]] == 0 && m->body_weldid[m->geom_bodyid[g2]] == 0) ++staticPairsTested;
+  return !(m->geom_contype[g1] & m->geom_conaffinity[g2]) && !(m->geom_contype[g2] & m->geom_conaffinity[g1]);
+}
+
+// The excludes keep MuJoCo's broad phase from pairing static bodies: anywhere along a route that comes back
+// above itself (Stair's flights, one over another), past parked cars (Under) or over height fields (Trail),
+// the collision step tests no geom pair of two static bodies. Its boxes follow the principal axes of all
+// geoms, which move with the robot, so the robot is placed every 10 m.
+TEST(World, TheCollisionStepTestsNoPairOfStaticGeoms) {
+  for (const char* name : {"stair", "under", "trail"}) {
+    const World w(loadScenario(scenarioPath(std::string("sequences/") + name)), kRobot);
+    mjModel* m = w.model();
+    mjData* d = w.data();
+    const int root = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "root")];
+    mjcb_contactfilter = countStaticPairs;
+    int places = 0, total = 0;
+    for (double s = 0.0; s < w.route().length(); s += 10.0, ++places) {
+      const Eigen::Vector3d p = w.route().at(s).position;
+      for (int k = 0; k < 3; ++k) d->qpos[root + k] = p[k] + (k == 2 ? 0.5 : 0.0);
+      staticPairsTested = 0;
+      mj_forward(m, d);
+      total += staticPairsTested;
+      EXPECT_EQ(staticPairsTested, 0) << name << " with the robot at s = " << s << " m";
+    }
+    mjcb_contactfilter = nullptr;
+    EXPECT_GT(places, 5) << name;
+    EXPECT_EQ(total, 0) << name;
+  }
+}
+
 // A scenario of the given route segments (YAML list items from line 8 on), 2 m wide.
 std::string routeScenario(const std::string& segments) {
   return "name: generated\nseed: 1\nduration: 10\nspeed: 0.85\nroute:\n  width: 2.0\n  segments:\n" + segments;
