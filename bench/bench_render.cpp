@@ -74,6 +74,7 @@ void renderFrames(benchmark::State& state) {
   options.shadow_size = static_cast<int>(state.range(4));
   if (state.range(5) != 0) options.min_reflectance = 0.0f;  // the ground mirrored, as MuJoCo does
   const bool long_paths = state.range(6) != 0;
+  options.cull_unseen = state.range(7) != 0;
   render::RunRenderer renderer(long_paths ? simulated().long_run : simulated().run, coral::robotModelPath().string(),
                                options);
   std::vector<std::uint8_t> rgb;
@@ -104,18 +105,20 @@ void readBack(benchmark::State& state) {
 }  // namespace
 
 // width, height, shadows, multisamples, shadow map size (0: the world's 4096), the ground mirrored (1) or
-// not (0: the default, RenderOptions::min_reflectance), long paths.
+// not (0: the default, RenderOptions::min_reflectance), long paths, unseen geoms culled (1: the default).
 BENCHMARK(renderFrames)
-    ->ArgNames({"w", "h", "shadows", "msaa", "shadowsize", "reflect", "long"})
-    ->Args({640, 480, 1, 0, 0, 0, 0})
-    ->Args({640, 480, 1, 0, 0, 1, 0})
-    ->Args({640, 480, 1, 0, 0, 0, 1})
-    ->Args({640, 480, 1, 0, 0, 1, 1})
-    ->Args({640, 480, 0, 0, 0, 0, 0})
-    ->Args({640, 480, 1, 0, 2048, 0, 0})
-    ->Args({640, 480, 1, 0, 1024, 0, 0})
-    ->Args({1280, 720, 1, 0, 0, 0, 0})
-    ->Args({640, 480, 1, 2, 0, 0, 0})
+    ->ArgNames({"w", "h", "shadows", "msaa", "shadowsize", "reflect", "long", "cull"})
+    ->Args({640, 480, 1, 0, 0, 0, 0, 1})
+    ->Args({640, 480, 1, 0, 0, 0, 0, 0})
+    ->Args({640, 480, 1, 0, 0, 1, 0, 1})
+    ->Args({640, 480, 1, 0, 0, 0, 1, 1})
+    ->Args({640, 480, 1, 0, 0, 0, 1, 0})
+    ->Args({640, 480, 1, 0, 0, 1, 1, 1})
+    ->Args({640, 480, 0, 0, 0, 0, 0, 1})
+    ->Args({640, 480, 1, 0, 2048, 0, 0, 1})
+    ->Args({640, 480, 1, 0, 1024, 0, 0, 1})
+    ->Args({1280, 720, 1, 0, 0, 0, 0, 1})
+    ->Args({640, 480, 1, 2, 0, 0, 0, 1})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
 BENCHMARK(readBack)->Args({640, 480})->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();

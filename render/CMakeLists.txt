@@ -10,6 +10,7 @@ add_library(coral_render
   method_style.cpp
   radar_point_status.cpp
   run_renderer.cpp
+  view_culling.cpp
   run_video.cpp
   video_writer.cpp
   trajectory_plots.cpp

@@ -16,6 +16,7 @@
 #include "render/method_style.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/trajectory_alignment.hpp"
+#include "render/view_culling.hpp"
 #include "sim/geom_groups.hpp"
 
 namespace fs = std::filesystem;
@@ -367,6 +368,8 @@ void RunRenderer::render(double t, std::vector<std::uint8_t>& rgb) {
   s.decorate(t, options_);
   mjrContext& con = s.context->mjr();
   const mjrRect viewport = s.context->viewport();
+  if (options_.cull_unseen && !s.scene.flags[mjRND_REFLECTION])
+    cullUnseenGeoms(s.model, s.scene, static_cast<double>(viewport.width) / viewport.height);
   mjr_render(viewport, &s.scene, &con);
 
   char clock[64];

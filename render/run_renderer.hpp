@@ -58,6 +58,9 @@ struct RenderOptions {
   // the cars in it by a few grey levels, which no one sees in a video, so a first reflective surface below
   // this is drawn without its mirror; ice (0.3) keeps it. 0 mirrors always, as MuJoCo does.
   float min_reflectance = 0.1f;
+  // Leave out the world's geoms that neither show nor cast a shadow into the frame (render/view_culling.hpp):
+  // the same frame with fewer draws. Off where the scene is mirrored (a culled geom's image may show).
+  bool cull_unseen = true;
 };
 
 class RunRenderer {

@@ -4,7 +4,7 @@ include(GoogleTest)
 # run or calls `coral`, is `integration` (a test file not listed here is one).
 set(coral_unit_tests test_robot_model test_scenario test_dataset test_radar_ego_velocity test_odometry_factors
     test_sliding_window_odometry test_result_tables test_plots test_run_spec
-    test_input_limits test_terrain_pieces test_run_folder test_fault_schedule)
+    test_input_limits test_terrain_pieces test_run_folder test_fault_schedule test_view_culling)
 
 # One executable per test file; each gets its own CTest entries through gtest_discover_tests.
 function(coral_test name)
@@ -70,6 +70,7 @@ coral_test(test_imu_spectrum coral_experiments)  # the accelerometer spectrum at
 # Off-screen rendering, video and plots (render/): a short run simulated in the test, then rendered.
 coral_test(test_render coral_experiments)
 coral_test(test_plots coral_render)
+coral_test(test_view_culling coral_render)
 # The paper's six sequences (routes against Table I) and the stress scenarios (walked to the end).
 coral_test(test_sequences coral_sim)
 coral_test(test_graph_odometry coral_experiments)

@@ -187,6 +187,31 @@ TEST_F(RenderTest, SameInstantSamePixelsWhateverCameFirst) {
   EXPECT_EQ(std::string(signature, 8), std::string("\x89PNG\r\n\x1a\n", 8));
 }
 
+// Culling leaves out only geoms that write no pixel: the frames are the same bytes either way, behind the
+// robot and from above, with the parked cars, the pedestrian, the paths and the radar points.
+TEST_F(RenderTest, CullingTheUnseenGeomsLeavesTheFramesAsTheyWere) {
+  const render::RunRecording run = render::readRunRecording(dir_);
+  // One renderer at a time: each makes its own context current on this thread when it is made.
+  auto frames = [&](render::CameraView camera, bool cull) {
+    render::RenderOptions options;
+    options.width = 320, options.height = 240;
+    options.camera = camera;
+    options.cull_unseen = cull;
+    render::RunRenderer renderer(run, kRobot, options);
+    std::vector<std::vector<std::uint8_t>> out(2);
+    renderer.render(0.5, out[0]);
+    renderer.render(2.5, out[1]);
+    return out;
+  };
+  for (const render::CameraView camera : {render::CameraView::Follow, render::CameraView::Overview}) {
+    const auto culled = frames(camera, true), whole = frames(camera, false);
+    EXPECT_NE(whole[0], whole[1]);
+    for (std::size_t i = 0; i < whole.size(); ++i) {
+      EXPECT_TRUE(culled[i] == whole[i]) << "frame " << i << ", camera " << static_cast<int>(camera);
+    }
+  }
+}
+
 TEST_F(RenderTest, EstimatesAreDrawnAlignedAtTheirFirstPose) {
   const render::RunRecording run = render::readRunRecording(dir_);
   const auto aligned = render::alignAtFirstPose(run.estimates[0].poses, run.dataset.ground_truth);
