@@ -416,7 +416,7 @@ TEST(World, LandingsThatTurnAreLevelBetweenTheirFlights) {
 }
 
 // Static geoms never collide with each other through their contact bits, not through a quadratic list of
-// <exclude> pairs (those left are each static body's route neighbours, a speed hint: at most 5 a body);
+// <exclude> pairs (those left pair each static body with its near neighbours, a speed hint: at most 5 a body);
 // the robot's geoms still meet every colliding static geom.
 TEST(World, StaticGeomsAreKeptApartByContactBitsNotExcludes) {
   for (const char* name : {"mixed_loop", "actors", "narrow"}) {
@@ -506,7 +506,7 @@ TEST(World, ManySegmentsBuildWithLinearExcludesUpToABound) {
     return sc;
   };
   const World w(straights(400, "long.yaml"), kRobot);
-  EXPECT_LE(w.model()->nexclude, 5 * w.model()->nbody);  // linear: route neighbours only
+  EXPECT_LE(w.model()->nexclude, 5 * w.model()->nbody);  // linear: near neighbours only
   EXPECT_GE(w.model()->nbody, 400);
   // 2500 bodies overflow MuJoCo's default stack in its collision step (nbody^2 / 2 body pairs): the world
   // gets a stack to match, and steps. Beyond 4000 bodies the scenario is refused, by name.
