@@ -33,9 +33,9 @@
 // body per route segment ("static_segK", "static_segK_hfield"), drawn-only geoms in "static_drawn",
 // parked cars in "parkedN", actors in "actor_N". Static geoms never collide with each other: their
 // contype bit (kStaticContype) is in no static geom's conaffinity, while the robot's contype is
-// (sim/geom_groups.hpp). Excludes of each static body against those whose bounding boxes overlap its own only
-// save MuJoCo the pair tests (MjcfBuilder::overlapExcludes); one per pair of static bodies cost a load time
-// quadratic in their number: 53 s for 400 segments.
+// (sim/geom_groups.hpp). Excludes of each static body against those MuJoCo's broad phase could pair it with
+// only save MuJoCo the pair tests (MjcfBuilder::overlapExcludes); one per pair of static bodies cost a load
+// time quadratic in their number: 53 s for 400 segments.
 #include "sim/world.hpp"
 
 #include "sim/mujoco_messages.hpp"
@@ -78,9 +78,9 @@ constexpr double kRampHfieldStep = 0.08;
 // Bodies of a world: MuJoCo 2.2's broad phase pairs them on mjData's stack, nbody^2 / 2 numbers (8 M, 64 MB
 // at the limit; a route of 1000 segments has about 1020 bodies).
 constexpr std::size_t kMaxBodies = 4000;
-// m, added on every side of a static body's bounding box (the union of its geoms' bounding spheres) before
-// two are tested for overlap: MuJoCo's own boxes come from its bounding spheres, whose centres differ for
-// meshes, and an exclude too many costs nothing.
+// m, added to the distance within which two static bodies are excluded against each other (their enclosing
+// spheres' test in MjcfBuilder::overlapExcludes): MuJoCo grows its boxes by the geoms' margins, and an
+// exclude too many costs nothing.
 constexpr double kExcludeMargin = 0.5;
 constexpr std::size_t kRobotBodies = 17;  // trunk, 4 x (hip, thigh, shank), imu_mount and a margin
 constexpr double kSpiralSeam = 0.002;        // m, largest step between neighbouring tilted boxes of a spiral
