@@ -16,6 +16,8 @@ namespace {
 constexpr double kFrustumMargin = 0.1;
 // Most sphere positions tried along one light's sweep; a longer sweep keeps its geom.
 constexpr int kMaxSweepSteps = 256;
+// m, the shortest step between them (a small geom's steps are its radius, each sphere grown by half a step).
+constexpr double kMinSweepStep = 0.5;
 
 struct Plane {  // n . x + d >= 0 inside, |n| = 1
   Eigen::Vector3d n;
@@ -86,7 +88,7 @@ int cullUnseenGeoms(const mjModel* model, mjvScene& scene, double aspect) {
     for (const Eigen::Vector3d& dir : sweeps) {
       if (dir.z() > -1e-3) return true;  // a light from the horizon or below: shadows without end
       const double length = (c.z() + radius - lowest) / -dir.z();
-      const double step = std::max(radius, 0.5);
+      const double step = std::max(radius, kMinSweepStep);
       const int steps = static_cast<int>(std::ceil(length / step));
       if (steps > kMaxSweepSteps) return true;
       for (int k = 0; k <= steps; ++k) {
