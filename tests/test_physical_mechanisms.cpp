@@ -7,7 +7,6 @@
 #include <array>
 #include <cmath>
 #include <complex>
-#include <cstring>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -15,6 +14,7 @@
 #include "common/source_paths.hpp"
 #include "sim/simulation.hpp"
 #include "sim/world.hpp"
+#include "tests/mujoco_models.hpp"
 
 namespace coral::sim {
 namespace {
@@ -47,18 +47,6 @@ double peakFrequency(const std::vector<double>& x, double rate, double lo, doubl
   return best;
 }
 
-mjModel* compile(const std::string& xml) {
-  mjVFS vfs;
-  mj_defaultVFS(&vfs);
-  EXPECT_EQ(mj_makeEmptyFileVFS(&vfs, "m.xml", static_cast<int>(xml.size())), 0);
-  std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, "m.xml")], xml.data(), xml.size());
-  char error[512] = "";
-  mjModel* m = mj_loadXML("m.xml", &vfs, error, sizeof(error));
-  mj_deleteVFS(&vfs);
-  EXPECT_NE(m, nullptr) << error;
-  return m;
-}
-
 // ------------------------------------------------------------------------------------------- imu_mount
 
 TEST(ImuMount, StiffnessAndDampingFollowTheDesignPoint) {
@@ -75,9 +63,11 @@ TEST(ImuMount, TappedTrunkRingsAtTheDesignFrequency) {
   <inertial pos="0 0 0" mass="30" diaginertia="1 1 1"/><site name="imu" pos="0.1 0 0.05" size="0.01"/>
   </body></worldbody></mujoco>)";
   const ImuMountOptions o;
-  mjModel* m = compile(withImuMount(trunk, o));
-  ASSERT_NE(m, nullptr);
-  mjData* d = mj_makeData(m);
+  const test::MjModelPtr model = test::compileMjcf(withImuMount(trunk, o));
+  ASSERT_NE(model, nullptr);
+  mjModel* m = model.get();
+  const test::MjDataPtr data(mj_makeData(m));
+  mjData* d = data.get();
   const int site = mj_name2id(m, mjOBJ_SITE, "imu");
   ASSERT_GE(site, 0);
   EXPECT_EQ(std::string(mj_id2name(m, mjOBJ_BODY, m->site_bodyid[site])), "imu_mount");
@@ -104,8 +94,6 @@ TEST(ImuMount, TappedTrunkRingsAtTheDesignFrequency) {
   const std::size_t period = static_cast<std::size_t>(std::lround(1000.0 / damped));
   const double delta = std::log(peakIn(5) / peakIn(5 + 10 * period)) / 10.0;
   EXPECT_NEAR(delta / std::sqrt(4.0 * std::numbers::pi * std::numbers::pi + delta * delta), o.damping_ratio, 0.02);
-  mj_deleteData(d);
-  mj_deleteModel(m);
 }
 
 TEST(ImuMount, BadRobotTextIsAClearError) {

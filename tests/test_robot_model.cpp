@@ -26,13 +26,13 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <memory>
 #include <random>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 #include "common/source_paths.hpp"
+#include "tests/mujoco_models.hpp"
 
 namespace {
 
@@ -100,13 +100,6 @@ const char* urdfJointType(int t) {
     default: return "unknown";
   }
 }
-
-struct MjModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct MjDataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
 
 class RobotModel : public ::testing::Test {
  protected:
@@ -246,14 +239,14 @@ class RobotModel : public ::testing::Test {
     return mjTrunk().inverse() * T;
   }
 
-  static std::unique_ptr<mjModel, MjModelDeleter> mj_;
+  static coral::test::MjModelPtr mj_;
   static urdf::ModelInterfaceSharedPtr urdf_;
   static std::string mjError_;
   static std::string urdfError_;
-  std::unique_ptr<mjData, MjDataDeleter> data_;
+  coral::test::MjDataPtr data_;
 };
 
-std::unique_ptr<mjModel, MjModelDeleter> RobotModel::mj_;
+coral::test::MjModelPtr RobotModel::mj_;
 urdf::ModelInterfaceSharedPtr RobotModel::urdf_;
 std::string RobotModel::mjError_;
 std::string RobotModel::urdfError_;

@@ -3,12 +3,11 @@
 // the scene is what mjv_updateScene makes of the model.
 #include <gtest/gtest.h>
 
-#include <cstring>
-#include <memory>
 #include <set>
 #include <string>
 
 #include "render/view_culling.hpp"
+#include "tests/mujoco_models.hpp"
 
 namespace {
 
@@ -28,28 +27,15 @@ constexpr const char* kWorld = R"(
   </worldbody>
 </mujoco>)";
 
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-
 class ViewCulling : public ::testing::Test {
  protected:
   void SetUp() override {
-    std::unique_ptr<mjVFS> vfs(new mjVFS);
-    mj_defaultVFS(vfs.get());
-    ASSERT_EQ(mj_makeEmptyFileVFS(vfs.get(), "world.xml", static_cast<int>(std::string(kWorld).size())), 0);
-    std::memcpy(vfs->filedata[vfs->nfile - 1], kWorld, std::string(kWorld).size());
-    char error[500] = "";
-    model_.reset(mj_loadXML("world.xml", vfs.get(), error, sizeof(error)));
-    mj_deleteVFS(vfs.get());
-    ASSERT_TRUE(model_) << error;
+    mjv_defaultScene(&scene_);  // first, so that TearDown may free it whatever fails below
+    model_ = coral::test::compileMjcf(kWorld);
+    ASSERT_TRUE(model_);
     data_.reset(mj_makeData(model_.get()));
     mj_forward(model_.get(), data_.get());
     mjv_defaultOption(&option_);
-    mjv_defaultScene(&scene_);
     mjv_makeScene(model_.get(), &scene_, 100);
     mjv_defaultCamera(&camera_);
     camera_.type = mjCAMERA_FIXED;
@@ -71,8 +57,8 @@ class ViewCulling : public ::testing::Test {
     return names;
   }
 
-  std::unique_ptr<mjModel, ModelDeleter> model_;
-  std::unique_ptr<mjData, DataDeleter> data_;
+  coral::test::MjModelPtr model_;
+  coral::test::MjDataPtr data_;
   mjvOption option_;
   mjvScene scene_;
   mjvCamera camera_;
