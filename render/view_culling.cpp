@@ -75,10 +75,11 @@ int cullUnseenGeoms(const mjModel* model, mjvScene& scene, double aspect) {
         return 0.0;
     }
   };
+  std::vector<double> radii(static_cast<std::size_t>(scene.ngeom));
   double lowest = std::numeric_limits<double>::infinity();  // where every shadow has landed
   for (int i = 0; i < scene.ngeom; ++i) {
-    const double radius = radiusOf(scene.geoms[i]);
-    lowest = std::min(lowest, scene.geoms[i].pos[2] - (radius > 0.0 ? radius : 0.0));
+    radii[i] = radiusOf(scene.geoms[i]);
+    lowest = std::min(lowest, scene.geoms[i].pos[2] - radii[i]);
   }
   const mjvGLCamera cam = mjv_averageCamera(scene.camera, scene.camera + 1);
   const std::array<Plane, 5> planes = frustum(cam, aspect);
@@ -99,8 +100,7 @@ int cullUnseenGeoms(const mjModel* model, mjvScene& scene, double aspect) {
   };
   int kept = 0;
   for (int i = 0; i < scene.ngeom; ++i) {
-    const double radius = radiusOf(scene.geoms[i]);
-    if (radius <= 0.0 || seen(scene.geoms[i], radius)) scene.geoms[kept++] = scene.geoms[i];
+    if (radii[i] <= 0.0 || seen(scene.geoms[i], radii[i])) scene.geoms[kept++] = scene.geoms[i];
   }
   const int removed = scene.ngeom - kept;
   scene.ngeom = kept;
