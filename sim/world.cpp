@@ -82,6 +82,7 @@ constexpr std::size_t kMaxBodies = 4000;
 // spheres' test in MjcfBuilder::overlapExcludes): MuJoCo grows its boxes by the geoms' margins, and an
 // exclude too many costs nothing.
 constexpr double kExcludeMargin = 0.5;
+constexpr const char* kDrawnBody = "static_drawn";  // the body of the geoms that are drawn and never collide
 constexpr std::size_t kRobotBodies = 17;  // trunk, 4 x (hip, thigh, shank), imu_mount and a margin
 constexpr double kSpiralSeam = 0.002;        // m, largest step between neighbouring tilted boxes of a spiral
 constexpr double kSpiralStrip = 0.5;         // m, widest strip of a spiral's boxes across the route
@@ -430,7 +431,7 @@ class MjcfBuilder {
       x << "    <body name=\"" << b.name << "\">\n" << kStaticInertial << b.geoms << "    </body>\n";
       statics.push_back({b.name, enclosingSphere(b.spheres), b.hfield});
     }
-    x << "    <body name=\"static_drawn\">\n" << kStaticInertial << visual_.str() << "    </body>\n"
+    x << "    <body name=\"" << kDrawnBody << "\">\n" << kStaticInertial << visual_.str() << "    </body>\n"
       << parked_.str() << actors_.mjcf() << "  </worldbody>\n"
       << overlapExcludes(statics, nonColliding())
       << "  <keyframe>\n    <key name=\"start\"/>\n  </keyframe>\n"
@@ -477,7 +478,7 @@ class MjcfBuilder {
 
   // Bodies none of whose geoms collide: the drawn-only one and the actors.
   std::vector<std::string> nonColliding() const {
-    std::vector<std::string> names = {"static_drawn"};
+    std::vector<std::string> names = {kDrawnBody};
     for (std::size_t i = 0; i < actors_.size(); ++i) names.push_back(actors_.name(i));
     return names;
   }
