@@ -164,6 +164,27 @@ EgoVelocityResult RadarEgoVelocity::estimate(const msg::RadarScan& scan) {
   return options_.ransac == EgoVelocityRansac::Single ? single(points) : decoupled(points);
 }
 
+// The points whose 3-D model residual at v is under the inlier threshold.
+std::vector<int> RadarEgoVelocity::inliersOf(const std::vector<Point>& points, const Eigen::Vector3d& v) const {
+  std::vector<int> inliers;
+  for (int k = 0; k < static_cast<int>(points.size()) && v.allFinite(); ++k)
+    if (std::abs(points[k].doppler + points[k].u.dot(v)) < options_.inlier_threshold) inliers.push_back(k);
+  return inliers;
+}
+
+// Refit the 3-D model on the set and recount its inliers over all points, until the set stops growing.
+std::vector<int> RadarEgoVelocity::grownConsensus(const std::vector<Point>& points, std::vector<int> set) const {
+  for (int round = 0; round < kLocalOptimisationRounds; ++round) {
+    std::string ignored;
+    const auto fit = leastSquares(points, set, ignored);
+    if (!fit) break;
+    std::vector<int> inliers = inliersOf(points, fit->velocity);
+    if (inliers.size() <= set.size()) break;
+    set = std::move(inliers);
+  }
+  return set;
+}
+
 EgoVelocityResult RadarEgoVelocity::single(const std::vector<Point>& points) {
   const std::size_t n = points.size();
   auto residual = [&](const Eigen::Vector3d& v, int k) { return points[k].doppler + points[k].u.dot(v); };
@@ -180,21 +201,9 @@ EgoVelocityResult RadarEgoVelocity::single(const std::vector<Point>& points) {
     for (int k = 0; k < static_cast<int>(n); ++k) cost += msacCost(residual(v, k), options_.inlier_threshold);
     if (cost < best_cost) best_v = v, best_cost = cost;
   }
-  std::vector<int> best;
-  for (int k = 0; k < static_cast<int>(n) && best_v.allFinite(); ++k)
-    if (std::abs(residual(best_v, k)) < options_.inlier_threshold) best.push_back(k);
   // Local optimisation (Chum et al. 2003, LO-RANSAC): a minimal set's model is noisy, more so when the
-  // static points span a narrow azimuth; refit on its inliers and recount until the set stops growing.
-  for (int round = 0; round < kLocalOptimisationRounds; ++round) {
-    std::string ignored;
-    const auto fit = leastSquares(points, best, ignored);
-    if (!fit) break;
-    std::vector<int> inliers;
-    for (int k = 0; k < static_cast<int>(n); ++k)
-      if (std::abs(residual(fit->velocity, k)) < options_.inlier_threshold) inliers.push_back(k);
-    if (inliers.size() <= best.size()) break;
-    best = std::move(inliers);
-  }
+  // static points span a narrow azimuth.
+  const std::vector<int> best = grownConsensus(points, inliersOf(points, best_v));
   EgoVelocityResult result;
   result.estimate = accepted(leastSquares(points, best, result.reason), best.size(), points.size(), result.reason);
   return result;
@@ -270,7 +279,24 @@ EgoVelocityResult RadarEgoVelocity::decoupled(const std::vector<Point>& points) 
   for (const int j : best)
     if (kept_v.allFinite() && std::abs(residual(kept_v, j)) < options_.elevation_inlier_threshold) kept.push_back(j);
   // 3. Least squares of the 3-D model on what remains.
-  result.estimate = accepted(leastSquares(points, kept, result.reason), best.size(), points.size(), result.reason);
+  std::optional<EgoVelocity> fit = leastSquares(points, kept, result.reason);
+  // The xy stage's model leaves v_z out, so a point at elevation e carries tan(e) v_z there. When the radar
+  // moves vertically (on the robot: the trunk pitching carries it, 0.56 m ahead of the body origin, at up
+  // to 0.6 m/s on the stairs), the stage-1 consensus can split by elevation band, and the 3-D fit on one
+  // band errs along its weak v_x / v_z direction with residuals that do not show it (stairs, seed 21,
+  // t = 12.65 s: 0.67 m/s off in v_z at a stated 0.115). The same points refitted by the full 3-D model from
+  // this estimate (the single RANSAC's local optimisation) sample that model error, or the pull of the wrong
+  // elevations stage 2 removed: which of the two is wrong the scan cannot say. Their difference joins the
+  // covariance after the max_sigma test, as reve's offset does (that test judges the data's spread); the
+  // estimate stays the paper's.
+  Eigen::Vector3d model_error = Eigen::Vector3d::Zero();
+  if (fit) {
+    std::string ignored;
+    if (const auto full = leastSquares(points, grownConsensus(points, inliersOf(points, fit->velocity)), ignored))
+      model_error = full->velocity - fit->velocity;
+  }
+  result.estimate = accepted(std::move(fit), best.size(), points.size(), result.reason);
+  if (result.estimate) result.estimate->covariance += model_error * model_error.transpose();
   return result;
 }
 

@@ -15,7 +15,8 @@
 //        unknown; every stage-1 inlier proposes v_z and the proposal the points agree with best (within the
 //        tighter elevation_inlier_threshold) wins, which removes points whose elevation is wrong (the
 //        paper holds v_x fixed in an xz-plane fit; holding v_y too keeps the model exact sideways);
-//     3. least squares of the 3-D model on what remains.
+//     3. least squares of the 3-D model on what remains. Its covariance also holds its difference to the full
+//        3-D model refitted from it: the xy stage's model error when the radar moves vertically (the .cpp).
 // Every RANSAC stage scores its hypotheses by MSAC (Torr and Zisserman 2000: squared residuals capped at the
 // threshold) rather than by the inlier count, and refits a hypothesis on its inliers until the set stops
 // growing (LO-RANSAC, Chum et al. 2003): on recorded scans whose static points span a narrow azimuth, the
@@ -72,7 +73,8 @@ struct RadarEgoVelocityOptions {
   // m/s per axis added in quadrature to a moving fit's stated sigma (reve sigma_offset_radar_x/y/z = 0.05
   // right, 0.025 forward, 0.05 up): what the residual spread does not see, mostly v_z pulled towards zero
   // by wrong elevations (errors in the regressors; a bias, not noise). Of the recorded stairs estimates
-  // (seed 3) beyond 5 stated sigmas: single 6.4 % without it, 1.7 % with it; decoupled 19.5 % and 5.6 %.
+  // (seed 3) beyond 5 stated sigmas when it was added: single 6.4 % without it, 1.7 % with it; decoupled 19.5 %
+  // and 5.6 %.
   Eigen::Vector3d sigma_offset = Eigen::Vector3d(0.025, 0.05, 0.05);
   // m/s, Doppler bin width: the floor of the residual variance is doppler_resolution^2 / 12. Ours (reve
   // states a fixed 0.025 m/s per axis at standstill instead): 0.08 m/s, the Co-RaL AWR1843 configuration
@@ -122,6 +124,8 @@ class RadarEgoVelocity {
                                           std::string& reason) const;
   std::optional<EgoVelocity> accepted(std::optional<EgoVelocity> fit, std::size_t consensus, std::size_t points,
                                       std::string& reason) const;
+  std::vector<int> inliersOf(const std::vector<Point>& points, const Eigen::Vector3d& v) const;
+  std::vector<int> grownConsensus(const std::vector<Point>& points, std::vector<int> set) const;
   std::vector<Point> gate(const msg::RadarScan& scan) const;
   bool standstill(const std::vector<Point>& points) const;
   EgoVelocityResult still(const std::vector<Point>& points) const;

@@ -171,14 +171,14 @@ void printErrors(const FrontendErrors& e) {
   std::printf("\n");
 }
 
-// Percentiles of |error| per axis and the share of estimates beyond 3 stated sigmas on some axis.
+// Percentiles of |error| per axis and the shares of estimates beyond 3 and 5 stated sigmas on some axis.
 void printSpread(const FrontendErrors& e) {
   std::printf("  %-22s", e.name.c_str());
   for (const double p : kPercentiles) {
     const Eigen::Vector3d q = e.percentile(p);
     std::printf("  %.3f/%.3f/%.3f", q.x(), q.y(), q.z());
   }
-  std::printf("   %5.1f %%\n", 100.0 * e.shareBeyondSigmas(3.0));
+  std::printf("   %5.1f %%     %5.1f %%\n", 100.0 * e.shareBeyondSigmas(3.0), 100.0 * e.shareBeyondSigmas(5.0));
 }
 
 nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
@@ -196,6 +196,7 @@ nlohmann::json group(const std::vector<FrontendErrors>& tallies) {
                    {"rmse_mps", vector(e.rmse())},
                    {"abs_error_percentiles_mps", percentiles},
                    {"share_beyond_3_sigma", number(e.shareBeyondSigmas(3.0))},
+                   {"share_beyond_5_sigma", number(e.shareBeyondSigmas(5.0))},
                    {"no_estimate_share", number(e.missingShare())},
                    {"no_estimate_reasons", e.reasons}};
   }
@@ -214,8 +215,10 @@ void printFrontendReport(const FrontendReport& report) {
               report.joint_samples);
   for (const FrontendErrors& e : report.leg) printErrors(e);
   for (const FrontendErrors& e : report.feet) printErrors(e);
-  std::printf(" |error| percentiles x/y/z m/s, and the share of estimates beyond 3 stated sigmas on some axis\n");
-  std::printf("  %-22s  %-17s  %-17s  %-17s  %-17s   %s\n", "", "p50", "p68", "p95", "p99", "> 3 sigma");
+  std::printf(" |error| percentiles x/y/z m/s, and the shares of estimates beyond 3 and 5 stated sigmas on some"
+              " axis\n");
+  std::printf("  %-22s  %-17s  %-17s  %-17s  %-17s   %s   %s\n", "", "p50", "p68", "p95", "p99", "> 3 sigma",
+              "> 5 sigma");
   for (const auto* family : {&report.radar, &report.leg})
     for (const FrontendErrors& e : *family) printSpread(e);
   std::printf(" error mechanisms at work (on: %s), against the run's truth files\n",

@@ -224,4 +224,41 @@ TEST(RadarEgoVelocity, AMinorityConsensusIsNoEstimate) {
   }
 }
 
+// The xy stage leaves v_z out: a point at elevation e carries tan(e) v_z there. With the radar moving down
+// fast (the trunk pitching, as on the recorded stairs) the points split into a near band on the horizon and a
+// larger far band at 15-19 deg, the xy stage keeps the far band, and the 3-D fit on it errs along its weak
+// v_x / v_z direction (its elevations err by 3 deg): 0.2-0.45 m/s in v_z, at 3-6 of the residuals' sigmas.
+// The estimate stays the paper's; its stated covariance must cover that error.
+TEST(RadarEgoVelocity, TheDecoupledRansacStatesTheErrorOfItsXyStageWhenTheRadarMovesVertically) {
+  const Eigen::Vector3d v(0.71, -0.25, -0.61);
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::normal_distribution<double> doppler_noise(0.0, 0.02), elevation_noise(0.0, 3.0 * M_PI / 180.0);
+  RadarEgoVelocity estimator(with(EgoVelocityRansac::Decoupled));
+  int wrong_band = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    msg::RadarScan scan;
+    for (int i = 0; i < 50; ++i) {
+      const bool near = i < 20;
+      const double a = near ? -0.7 + 0.7 * unit(rng) : -0.8 + 1.6 * unit(rng);
+      const double e = (near ? -5.0 + 10.0 * unit(rng) : 15.0 + 4.0 * unit(rng)) * M_PI / 180.0;
+      const double r = near ? 1.8 + unit(rng) : 3.5 + 9.0 * unit(rng);
+      const double reported = e + (near ? 0.0 : elevation_noise(rng));
+      const Eigen::Vector3d u(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e));
+      const Eigen::Vector3d seen(std::cos(reported) * std::cos(a), std::cos(reported) * std::sin(a),
+                                 std::sin(reported));
+      scan.points.push_back({r * seen, -u.dot(v) + doppler_noise(rng), 30.0});
+    }
+    const auto result = estimator.estimate(scan);
+    ASSERT_TRUE(result.estimate) << result.reason;
+    const Eigen::Vector3d error = result.estimate->velocity - v;
+    if (error.norm() > 0.2) ++wrong_band;
+    for (int k = 0; k < 3; ++k)
+      EXPECT_LT(std::abs(error(k)), 3.0 * std::sqrt(result.estimate->covariance(k, k)))
+          << "trial " << trial << ": error " << error.transpose() << ", sigma "
+          << result.estimate->covariance.diagonal().cwiseSqrt().transpose();
+  }
+  EXPECT_GT(wrong_band, 5);  // the case this test is about did happen
+}
+
 }  // namespace
