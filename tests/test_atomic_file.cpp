@@ -28,25 +28,24 @@ std::size_t entries(const fs::path& dir) {
 }
 
 TEST(AtomicFile, ReplacesTheWholeFileOrThrowsNamingIt) {
-  const fs::path dir = test::tempDir("test_atomic_file");
+  const ScratchDir dir("test_atomic_file");
   writeFileAtomically(dir / "a.txt", "first\n");
   writeFileAtomically(dir / "a.txt", "second\n");
   EXPECT_EQ(slurp(dir / "a.txt"), "second\n");
-  EXPECT_EQ(entries(dir), 1u);
+  EXPECT_EQ(entries(dir.path()), 1u);
   try {
     writeFileAtomically(dir / "missing" / "b.txt", "x");
     ADD_FAILURE() << "a write into a missing folder succeeded";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("b.txt"), std::string::npos) << e.what();
   }
-  fs::remove_all(dir);
 }
 
 // A 64 kB tmpfs stands for a nearly full disk. Mounting needs root: skipped with the reason elsewhere, but
 // never under CI=true, where CI runs as root.
 TEST(AtomicFile, AFullDiskKeepsTheOldFileAndLeavesNoTemporary) {
-  const fs::path dir = fs::temp_directory_path() / "coral_test_atomic_file_full";
-  fs::create_directories(dir);
+  const ScratchDir scratch("test_atomic_file_full");
+  const fs::path& dir = scratch.path();
   if (::mount("tmpfs", dir.c_str(), "tmpfs", 0, "size=64k") != 0) {
     const bool ci = std::getenv("CI") && std::string(std::getenv("CI")) == "true";
     if (ci) FAIL() << "cannot mount a tmpfs on " << dir << " (root is needed): " << std::strerror(errno);
@@ -57,7 +56,6 @@ TEST(AtomicFile, AFullDiskKeepsTheOldFileAndLeavesNoTemporary) {
   EXPECT_EQ(slurp(dir / "summary.json"), "{\"old\": true}\n");
   EXPECT_EQ(entries(dir), 1u) << "a temporary file was left behind";
   EXPECT_EQ(::umount(dir.c_str()), 0);
-  fs::remove_all(dir);
 }
 
 }  // namespace

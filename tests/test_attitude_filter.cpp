@@ -18,7 +18,6 @@
 
 namespace {
 
-namespace fs = std::filesystem;
 using namespace coral::test;
 using namespace coral;
 using estimator::AttitudeFilter;
@@ -136,10 +135,10 @@ TEST(RestDetection, FailsClearlyWithoutRest) {
 }
 
 TEST(AttitudeFilter, RollAndPitchFollowTheGroundTruthOnARecordedStairRun) {
-  const fs::path dir = tempDir("attitude_stairs");
+  const test::ScratchDir dir("attitude_stairs");
   // A recorded run: the stair scenario's first 10 s (standing, then the flight up), simulated here.
-  test::recordScenario("stairs", 10.0, dir);
-  const msg::Dataset data = msg::readDataset(dir.string());
+  test::recordScenario("stairs", 10.0, dir.path());
+  const msg::Dataset data = msg::readDataset(dir.path().string());
   ASSERT_FALSE(data.ground_truth.empty());
   const AttitudeTrajectory trajectory(data.imu, data.meta.T_BI);
   EXPECT_LT(trajectory.rest().t_end, 0.6);  // the stand before the first step
@@ -154,7 +153,6 @@ TEST(AttitudeFilter, RollAndPitchFollowTheGroundTruthOnARecordedStairRun) {
   std::printf("stairs 10 s: roll/pitch RMSE %.3f deg, worst %.3f deg over %d ground-truth poses\n", rmse_deg,
               worst * 180.0 / M_PI, n);
   EXPECT_LT(rmse_deg, 0.5);
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <fstream>
 #include <functional>
+#include <optional>
 
 #include "bag/bag_error.hpp"
 #include "bag/bag_export.hpp"
@@ -81,15 +82,15 @@ void rewriteOne(const fs::path& in, const fs::path& out, const std::string& topi
 class BrokenBag : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = coral::test::tempDir("bag_broken");
-    good_ = goodBag(dir_);
+    dir_.emplace("bag_broken");
+    good_ = goodBag(dir_->path());
   }
-  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static void TearDownTestSuite() { dir_.reset(); }
 
   // The import's error: one line, with what it must say.
   static std::string importError(const fs::path& bag) {
     try {
-      coral::bag::importBag(bag.string(), (dir_ / "out").string(), coral::bag::readBagLayout("co-ral"));
+      coral::bag::importBag(bag.string(), (*dir_ / "out").string(), coral::bag::readBagLayout("co-ral"));
     } catch (const coral::bag::BagError& e) {
       const std::string what = e.what();
       EXPECT_EQ(what.find('\n'), std::string::npos) << what;
@@ -99,18 +100,20 @@ class BrokenBag : public ::testing::Test {
     ADD_FAILURE() << "no BagError for " << bag;
     return "";
   }
-  static fs::path dir_, good_;
+  static std::optional<coral::test::ScratchDir> dir_;
+  static fs::path good_;
 };
-fs::path BrokenBag::dir_, BrokenBag::good_;
+std::optional<coral::test::ScratchDir> BrokenBag::dir_;
+fs::path BrokenBag::good_;
 
 TEST_F(BrokenBag, TheGoodOneImports) {
-  const auto s = coral::bag::importBag(good_.string(), (dir_ / "good").string(), coral::bag::readBagLayout("co-ral"));
+  const auto s = coral::bag::importBag(good_.string(), (*dir_ / "good").string(), coral::bag::readBagLayout("co-ral"));
   EXPECT_EQ(s.messages.at("/imu/data"), 100u);
-  EXPECT_EQ(coral::msg::readDataset((dir_ / "good").string()).radar.size(), 10u);
+  EXPECT_EQ(coral::msg::readDataset((*dir_ / "good").string()).radar.size(), 10u);
 }
 
 TEST_F(BrokenBag, Truncated) {
-  const fs::path bag = dir_ / "truncated.bag";
+  const fs::path bag = *dir_ / "truncated.bag";
   fs::copy_file(good_, bag, fs::copy_options::overwrite_existing);
   fs::resize_file(bag, fs::file_size(good_) / 2);
   EXPECT_NE(importError(bag).find("cannot open the bag (truncated"), std::string::npos);
@@ -119,7 +122,7 @@ TEST_F(BrokenBag, Truncated) {
 // Nine bytes inserted in the middle shift every later record: rosbag would take message bytes for a length of
 // gigabytes and abort when its buffer cannot grow; the record walk (bag_records) names the record instead.
 TEST_F(BrokenBag, ShiftedRecords) {
-  const fs::path bag = dir_ / "shifted.bag";
+  const fs::path bag = *dir_ / "shifted.bag";
   std::ifstream in(good_, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   bytes.insert(bytes.size() / 2, "999999999");
@@ -130,7 +133,7 @@ TEST_F(BrokenBag, ShiftedRecords) {
 }
 
 TEST_F(BrokenBag, WrongFieldType) {
-  const fs::path bag = dir_ / "field_type.bag";
+  const fs::path bag = *dir_ / "field_type.bag";
   rewriteOne<sensor_msgs::PointCloud2>(good_, bag, "/radar/points", 3, [](sensor_msgs::PointCloud2& cloud) {
     cloud.fields[4].datatype = sensor_msgs::PointField::FLOAT64;
   });
@@ -140,7 +143,7 @@ TEST_F(BrokenBag, WrongFieldType) {
 }
 
 TEST_F(BrokenBag, ShortPointData) {
-  const fs::path bag = dir_ / "short_data.bag";
+  const fs::path bag = *dir_ / "short_data.bag";
   rewriteOne<sensor_msgs::PointCloud2>(good_, bag, "/radar/points", 5, [](sensor_msgs::PointCloud2& cloud) {
     cloud.data.resize(cloud.data.size() - 10);
   });
@@ -149,7 +152,7 @@ TEST_F(BrokenBag, ShortPointData) {
 }
 
 TEST_F(BrokenBag, MissingTopic) {
-  const fs::path bag = dir_ / "no_imu.bag";
+  const fs::path bag = *dir_ / "no_imu.bag";
   rewrite(good_, bag,
           [](rosbag::Bag&, const rosbag::MessageInstance& m, std::size_t) { return m.getTopic() == "/imu/data"; });
   const std::string e = importError(bag);
@@ -159,7 +162,7 @@ TEST_F(BrokenBag, MissingTopic) {
 }
 
 TEST_F(BrokenBag, OutOfOrderStamps) {
-  const fs::path bag = dir_ / "out_of_order.bag";
+  const fs::path bag = *dir_ / "out_of_order.bag";
   rewriteOne<sensor_msgs::Imu>(good_, bag, "/imu/data", 7, [](sensor_msgs::Imu& imu) {
     imu.header.stamp = ros::Time(0.055);
   });
@@ -169,7 +172,7 @@ TEST_F(BrokenBag, OutOfOrderStamps) {
 }
 
 TEST_F(BrokenBag, WrongMessageType) {
-  const fs::path bag = dir_ / "wrong_type.bag";
+  const fs::path bag = *dir_ / "wrong_type.bag";
   rewrite(good_, bag, [](rosbag::Bag& out, const rosbag::MessageInstance& m, std::size_t) {
     if (m.getTopic() != "/joint_states") return false;
     std_msgs::String s;
@@ -182,7 +185,7 @@ TEST_F(BrokenBag, WrongMessageType) {
 }
 
 TEST_F(BrokenBag, NotFiniteImu) {
-  const fs::path bag = dir_ / "nan_imu.bag";
+  const fs::path bag = *dir_ / "nan_imu.bag";
   rewriteOne<sensor_msgs::Imu>(good_, bag, "/imu/data", 42, [](sensor_msgs::Imu& imu) {
     imu.linear_acceleration.y = NAN;
   });
@@ -190,7 +193,7 @@ TEST_F(BrokenBag, NotFiniteImu) {
 }
 
 TEST_F(BrokenBag, MissingJoint) {
-  const fs::path bag = dir_ / "missing_joint.bag";
+  const fs::path bag = *dir_ / "missing_joint.bag";
   rewriteOne<sensor_msgs::JointState>(good_, bag, "/joint_states", 2, [](sensor_msgs::JointState& joints) {
     joints.name[4] = "FR_elbow";
   });
@@ -198,10 +201,10 @@ TEST_F(BrokenBag, MissingJoint) {
 }
 
 TEST_F(BrokenBag, TheCommandExitsTwoWithTheLine) {
-  const fs::path bag = dir_ / "truncated_cli.bag";
+  const fs::path bag = *dir_ / "truncated_cli.bag";
   fs::copy_file(good_, bag, fs::copy_options::overwrite_existing);
   fs::resize_file(bag, fs::file_size(good_) - 100);
-  const auto r = coral::test::runCoral("import " + bag.string() + " --out " + (dir_ / "cli").string());
+  const auto r = coral::test::runCoral("import " + bag.string() + " --out " + (*dir_ / "cli").string());
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.output.rfind("error: " + bag.string() + ": cannot open the bag", 0), 0u) << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;

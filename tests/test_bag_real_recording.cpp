@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 
 #include "tests/test_support.hpp"
 #include "common/source_paths.hpp"
@@ -30,27 +31,25 @@ class RealRecording : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     if (!fs::exists(kBag) || !fs::exists(kCalib)) return;
-    dir_ = coral::test::tempDir("bag_real");
+    dir_.emplace("bag_real");
     import_ = runCoral("import " + kBag.string() + " --layout ti-mmwave --calib " + kCalib.string() + " --out " +
-                       (dir_ / "reve").string());
+                       (*dir_ / "reve").string());
   }
-  static void TearDownTestSuite() {
-    if (!dir_.empty()) fs::remove_all(dir_);
-  }
+  static void TearDownTestSuite() { dir_.reset(); }
   void SetUp() override {
     if (fs::exists(kBag) && fs::exists(kCalib)) return;
     if (inCi()) FAIL() << "CI=true and the real recording is missing: " << kBag;
     GTEST_SKIP() << "no real recording at " << kBag << " (CI has it; outside CI this test is skipped)";
   }
-  static fs::path dir_;
+  static std::optional<coral::test::ScratchDir> dir_;
   static coral::test::Result import_;
 };
-fs::path RealRecording::dir_;
+std::optional<coral::test::ScratchDir> RealRecording::dir_;
 coral::test::Result RealRecording::import_;
 
 TEST_F(RealRecording, ImportsItsRadarAndImuWithoutTheStreamsItLacks) {
   ASSERT_EQ(import_.status, 0) << import_.output;
-  const coral::msg::Dataset d = coral::msg::readDataset((dir_ / "reve").string());
+  const coral::msg::Dataset d = coral::msg::readDataset((*dir_ / "reve").string());
   EXPECT_EQ(d.radar.size(), 412u);  // the README of the data: 412 scans at 10 Hz
   EXPECT_EQ(d.imu.size(), 8270u);   // 200 Hz for 40 s
   EXPECT_TRUE(d.joints.empty());
@@ -66,8 +65,8 @@ TEST_F(RealRecording, ImportsItsRadarAndImuWithoutTheStreamsItLacks) {
 TEST_F(RealRecording, RadarMethodsRunToTheEndWithFinitePoses) {
   ASSERT_EQ(import_.status, 0) << import_.output;
   for (const char* method : {"ekf-rio", "mono", "radar"}) {
-    const fs::path out = dir_ / method;
-    const auto r = runCoral("estimate " + (dir_ / "reve").string() + " --method " + method + " --out " + out.string());
+    const fs::path out = *dir_ / method;
+    const auto r = runCoral("estimate " + (*dir_ / "reve").string() + " --method " + method + " --out " + out.string());
     ASSERT_EQ(r.status, 0) << method << ": " << r.output;
     const auto poses = coral::msg::readTum((out / (std::string(method) + ".tum")).string());  // checks finiteness
     ASSERT_EQ(poses.size(), 412u) << method;  // one pose per radar scan, to the last
@@ -80,8 +79,8 @@ TEST_F(RealRecording, RadarMethodsRunToTheEndWithFinitePoses) {
 TEST_F(RealRecording, LegMethodsRefuseIt) {
   ASSERT_EQ(import_.status, 0) << import_.output;
   for (const char* method : {"leg", "coral"}) {
-    const auto r = runCoral("estimate " + (dir_ / "reve").string() + " --method " + method + " --out " +
-                            (dir_ / (std::string("refused_") + method)).string());
+    const auto r = runCoral("estimate " + (*dir_ / "reve").string() + " --method " + method + " --out " +
+                            (*dir_ / (std::string("refused_") + method)).string());
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_EQ(r.output, "error: " + std::string(method) + ": the dataset has no joint states\n");
   }
@@ -89,7 +88,7 @@ TEST_F(RealRecording, LegMethodsRefuseIt) {
 
 TEST_F(RealRecording, RadarStatisticsMatchTheDataReadme) {
   ASSERT_EQ(import_.status, 0) << import_.output;
-  const auto s = coral::experiments::radarStatistics(coral::msg::readDataset((dir_ / "reve").string()), "reve");
+  const auto s = coral::experiments::radarStatistics(coral::msg::readDataset((*dir_ / "reve").string()), "reve");
   EXPECT_EQ(s.points_min, 19.0);  // 19 / 41 / 87 points per scan (README of the data)
   EXPECT_EQ(s.points_median, 41.0);
   EXPECT_EQ(s.points_max, 87.0);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "bag/bag_export.hpp"
@@ -28,23 +29,23 @@ double f32(double x) { return static_cast<double>(static_cast<float>(x)); }
 class BagRoundTrip : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = coral::test::tempDir("bag_round_trip");
+    dir_.emplace("bag_round_trip");
     const std::string scenario = (coral::scenariosDir() / "flat_loop.yaml").string();
-    const auto sim = runCoral("sim " + scenario + " --duration 4 --out " + (dir_ / "sim").string());
+    const auto sim = runCoral("sim " + scenario + " --duration 4 --out " + (*dir_ / "sim").string());
     ASSERT_EQ(sim.status, 0) << sim.output;
-    const auto exported = runCoral("export " + (dir_ / "sim").string() + " --bag " + (dir_ / "run.bag").string());
+    const auto exported = runCoral("export " + (*dir_ / "sim").string() + " --bag " + (*dir_ / "run.bag").string());
     ASSERT_EQ(exported.status, 0) << exported.output;
-    const auto imported = runCoral("import " + (dir_ / "run.bag").string() + " --out " + (dir_ / "back").string());
+    const auto imported = runCoral("import " + (*dir_ / "run.bag").string() + " --out " + (*dir_ / "back").string());
     ASSERT_EQ(imported.status, 0) << imported.output;
   }
-  static void TearDownTestSuite() { fs::remove_all(dir_); }
-  static fs::path dir_;
+  static void TearDownTestSuite() { dir_.reset(); }
+  static std::optional<coral::test::ScratchDir> dir_;
 };
-fs::path BagRoundTrip::dir_;
+std::optional<coral::test::ScratchDir> BagRoundTrip::dir_;
 
 TEST_F(BagRoundTrip, GivesTheDatasetBackWithinFloat32Rounding) {
-  const coral::msg::Dataset a = coral::msg::readDataset((dir_ / "sim").string());
-  const coral::msg::Dataset b = coral::msg::readDataset((dir_ / "back").string());
+  const coral::msg::Dataset a = coral::msg::readDataset((*dir_ / "sim").string());
+  const coral::msg::Dataset b = coral::msg::readDataset((*dir_ / "back").string());
   EXPECT_EQ(a.meta.scenario, b.meta.scenario);
   EXPECT_EQ(a.meta.seed, b.meta.seed);
   EXPECT_EQ(a.meta.sensors, b.meta.sensors);
@@ -96,10 +97,10 @@ TEST_F(BagRoundTrip, GivesTheDatasetBackWithinFloat32Rounding) {
 }
 
 TEST_F(BagRoundTrip, PythonRosbagSeesTheDatasetsTopicsTypesAndCounts) {
-  const auto listed =
-      coral::test::runCommand(std::string("/usr/bin/python3 ") + BAG_TOPICS_SCRIPT + " " + (dir_ / "run.bag").string());
+  const auto listed = coral::test::runCommand(std::string("/usr/bin/python3 ") + BAG_TOPICS_SCRIPT + " " +
+                                              (*dir_ / "run.bag").string());
   ASSERT_EQ(listed.status, 0) << listed.output;
-  const coral::msg::Dataset d = coral::msg::readDataset((dir_ / "sim").string());
+  const coral::msg::Dataset d = coral::msg::readDataset((*dir_ / "sim").string());
   std::map<std::string, std::pair<std::string, std::size_t>> topics;
   std::string fields;
   std::vector<std::string> latched;
@@ -143,25 +144,26 @@ TEST_F(BagRoundTrip, ABagWithoutLegTopicsGivesADatasetWithoutThoseStreams) {
       if (line.find(std::string("  ") + key) == 0) line = std::string("  ") + key + " \"\"";
     layout += line + "\n";
   }
-  std::ofstream(dir_ / "radar_only.yaml") << layout;
-  const auto exported = runCoral("export " + (dir_ / "sim").string() + " --bag " + (dir_ / "radar_only.bag").string() +
-                                 " --layout " + (dir_ / "radar_only.yaml").string());
+  std::ofstream(*dir_ / "radar_only.yaml") << layout;
+  const auto exported = runCoral("export " + (*dir_ / "sim").string() + " --bag " +
+                                 (*dir_ / "radar_only.bag").string() + " --layout " +
+                                 (*dir_ / "radar_only.yaml").string());
   ASSERT_EQ(exported.status, 0) << exported.output;
   const auto imported =
-      runCoral("import " + (dir_ / "radar_only.bag").string() + " --out " + (dir_ / "radar_only").string());
+      runCoral("import " + (*dir_ / "radar_only.bag").string() + " --out " + (*dir_ / "radar_only").string());
   ASSERT_EQ(imported.status, 0) << imported.output;
   EXPECT_NE(imported.output.find("no joints in the bag"), std::string::npos) << imported.output;
 
-  const coral::msg::Dataset d = coral::msg::readDataset((dir_ / "radar_only").string());
+  const coral::msg::Dataset d = coral::msg::readDataset((*dir_ / "radar_only").string());
   EXPECT_TRUE(d.joints.empty());
   EXPECT_TRUE(d.contacts.empty());
   EXPECT_TRUE(d.ground_truth.empty());
   EXPECT_FALSE(d.radar.empty());
   EXPECT_TRUE(d.meta.streams.joints.empty());
-  EXPECT_FALSE(fs::exists(dir_ / "radar_only" / "joints.csv"));
+  EXPECT_FALSE(fs::exists(*dir_ / "radar_only" / "joints.csv"));
 
   const auto leg =
-      runCoral("estimate " + (dir_ / "radar_only").string() + " --method leg --out " + (dir_ / "leg").string());
+      runCoral("estimate " + (*dir_ / "radar_only").string() + " --method leg --out " + (*dir_ / "leg").string());
   EXPECT_EQ(leg.status, 2);
   EXPECT_EQ(leg.output, "error: leg: the dataset has no joint states\n");
 }

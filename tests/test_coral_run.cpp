@@ -2,7 +2,6 @@
 // bad input (unknown method, a used output folder, a bad variant), and an interrupted run resumed.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -33,8 +32,8 @@ int coral(const std::string& arguments) {
 }
 
 TEST(CoralRun, WritesTheRunFolderAndItsMetricsReadBack) {
-  const fs::path out = fs::temp_directory_path() / ("coral_test_run_" + std::to_string(getpid()));
-  fs::remove_all(out);
+  const test::ScratchDir dir("test_run");
+  const fs::path out = dir / "out";
   const std::string scenario = coral::scenariosDir().string() + "/stairs.yaml";
   ASSERT_EQ(coral("run " + scenario + " --duration 5 --methods leg,coral --variants radar-6dof --out " + out.string()), 0);
   for (const char* file : {"report.md", "metrics.csv", "seed-3/ground_truth.tum", "seed-3/estimates/leg.tum",
@@ -63,8 +62,8 @@ TEST(CoralRun, WritesTheRunFolderAndItsMetricsReadBack) {
 // duration (which simulated 0 s and exited 0), a negative seed (which became 2^64-1) and one past 64 bits.
 TEST(CoralRun, RefusesNonFiniteDurationsAndSeedsOutsideSixtyFourBits) {
   const std::string scenario = coral::scenariosDir().string() + "/flat_loop.yaml";
-  const fs::path out = fs::temp_directory_path() / "coral_test_run_bad_numbers";
-  fs::remove_all(out);
+  const test::ScratchDir dir("test_run_bad_numbers");
+  const fs::path out = dir / "out";
   for (const std::string command : {"sim", "run"}) {
     EXPECT_EQ(coral(command + " " + scenario + " --duration nan --out " + out.string()), 2) << command;
     EXPECT_EQ(coral(command + " " + scenario + " --duration inf --out " + out.string()), 2) << command;
@@ -78,7 +77,7 @@ TEST(CoralRun, RefusesNonFiniteDurationsAndSeedsOutsideSixtyFourBits) {
 // The scenario file's `estimate:` section is coral run's: coral sim reads the file with it, coral run
 // estimates with the section's methods when its command line names none.
 TEST(CoralRun, EstimatesWithTheScenarioFilesMethods) {
-  const fs::path dir = test::tempDir("run_estimate_section");
+  const test::ScratchDir dir("run_estimate_section");
   {
     std::ofstream yaml(dir / "estimate.yaml");
     yaml << test::scenarioHead("estimate-section") << "    - straight: {length: 8}\nestimate: {methods: [leg]}\n";
@@ -88,14 +87,11 @@ TEST(CoralRun, EstimatesWithTheScenarioFilesMethods) {
   ASSERT_EQ(coral("run " + scenario + " --duration 2 --quiet --no-plots --out " + (dir / "run").string()), 0);
   EXPECT_TRUE(fs::exists(dir / "run/seed-1/estimates/leg.tum"));
   EXPECT_FALSE(fs::exists(dir / "run/seed-1/estimates/coral.tum"));
-  fs::remove_all(dir);
 }
 
 // A fall reaches stderr even with --quiet (before, --quiet printed only "wrote ..." and exit 1).
 TEST(CoralRun, QuietStillReportsAFallOnStderr) {
-  const fs::path dir = fs::temp_directory_path() / "coral_test_run_quiet_fall";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const test::ScratchDir dir("test_run_quiet_fall");
   {
     std::ofstream yaml(dir / "pillar.yaml");
     yaml << "name: pillar-in-the-way\nseed: 1\nduration: 5\nspeed: 0.85\nroute:\n  width: 2.0\n  segments:\n"
@@ -108,7 +104,6 @@ TEST(CoralRun, QuietStillReportsAFallOnStderr) {
   const std::string text = test::slurp(dir / "stderr.txt");
   EXPECT_NE(text.find("fell at"), std::string::npos) << text;
   EXPECT_NE(text.find("pillar"), std::string::npos) << text;
-  fs::remove_all(dir);
 }
 
 // The bits of a double, so that NaN compares equal to the same NaN (a dropped encoder).
@@ -132,7 +127,7 @@ void expectSamePoses(const std::vector<msg::PoseStamped>& a, const std::vector<m
 // coral run hands the recorded dataset and ground truth to the estimators in memory: they must be what the
 // folder reads back, bit for bit (or `coral estimate` on the folder would disagree with `coral run`).
 TEST(CoralRun, HandsOnInMemoryTheDatasetItsFolderReadsBack) {
-  const fs::path out = test::tempDir("run_in_memory");
+  const test::ScratchDir out("run_in_memory");
   sim::Scenario scenario = sim::loadScenario(coral::scenariosDir().string() + "/actors.yaml");
   scenario.duration = 3.0;
   scenario.faults.push_back(sim::FaultSpec{});  // a dropped encoder: NaN in memory as in the file
@@ -140,10 +135,10 @@ TEST(CoralRun, HandsOnInMemoryTheDatasetItsFolderReadsBack) {
   scenario.faults.back().start = 1.0;
   scenario.faults.back().end = 1.5;
   scenario.faults.back().joints = {"FL_knee"};
-  const experiments::RecordedRun run = experiments::recordRun(scenario, out.string(), {}, /*keep_dataset=*/true);
+  const experiments::RecordedRun run = experiments::recordRun(scenario, out.path().string(), {}, /*keep_dataset=*/true);
   ASSERT_TRUE(run.dataset);
   const msg::Dataset& kept = *run.dataset;
-  const msg::Dataset read = msg::readDataset(out.string());
+  const msg::Dataset read = msg::readDataset(out.path().string());
   EXPECT_EQ(kept.directory, read.directory);
   EXPECT_EQ(kept.urdf_path, read.urdf_path);
   EXPECT_EQ(kept.meta.sensors, read.meta.sensors);
@@ -186,12 +181,11 @@ TEST(CoralRun, HandsOnInMemoryTheDatasetItsFolderReadsBack) {
   }
   EXPECT_GT(run.timing.physics, 0.0);
   EXPECT_EQ(run.timing.steps, run.summary.steps);  // MuJoCo's profiler saw every step, once
-  fs::remove_all(out);
 }
 
 // The seeds and variants run on threads; one thread or two, the same seed gives the same bits.
 TEST(CoralRun, SameBitsOnOneThreadAndOnTwo) {
-  const fs::path out = test::tempDir("run_threads");
+  const test::ScratchDir out("run_threads");
   sim::Scenario scenario = sim::loadScenario(coral::scenariosDir().string() + "/stairs.yaml");
   experiments::ScenarioRunOptions options;
   options.seeds = {3, 4};
@@ -225,13 +219,13 @@ TEST(CoralRun, SameBitsOnOneThreadAndOnTwo) {
       EXPECT_EQ(bits(a.ate_z), bits(b.ate_z));
     }
   }
-  fs::remove_all(out);
 }
 
 // A variant without a score (here: 0.2 s of data, too little for the leg method) has empty metrics in
 // metrics.csv, never 0, and the reason in `error`; read back, they are NaN.
 TEST(CoralRun, AFailedVariantHasEmptyMetrics) {
-  const fs::path out = test::tempDir("test_run_failed_variant") / "out";
+  const test::ScratchDir dir("test_run_failed_variant");
+  const fs::path out = dir / "out";
   const std::string scenario = coral::scenariosDir().string() + "/flat_loop.yaml";
   ASSERT_EQ(coral("run " + scenario + " --duration 0.2 --methods leg --no-plots --out " + out.string()), 1);
   const std::string csv = test::slurp(out / "metrics.csv");
@@ -242,7 +236,6 @@ TEST(CoralRun, AFailedVariantHasEmptyMetrics) {
   EXPECT_FALSE(scores[0].ok);
   EXPECT_TRUE(std::isnan(scores[0].ate_t));
   EXPECT_FALSE(scores[0].error.empty());
-  fs::remove_all(out.parent_path());
 }
 
 // metrics.csv without the estimators' wall times (seconds, frame_median_ms, frame_p95_ms), which no two runs share.
@@ -265,7 +258,7 @@ std::string withoutWallTimes(const std::string& csv) {
 // why, and there is no metrics.csv to be taken for a result. --resume keeps the first seed as it was, redoes
 // the second, and writes the scores of an uninterrupted run.
 TEST(CoralRun, AnInterruptedRunLeavesWholeFilesAndAMarkerAndResumes) {
-  const fs::path dir = test::tempDir("test_run_interrupted");
+  const test::ScratchDir dir("test_run_interrupted");
   const std::string scenario = coral::scenariosDir().string() + "/flat_loop.yaml";
   const std::vector<std::string> args = {"run", scenario, "--seeds", "2", "--duration", "3", "--methods", "leg,coral",
                                          "--no-plots"};
@@ -305,7 +298,6 @@ TEST(CoralRun, AnInterruptedRunLeavesWholeFilesAndAMarkerAndResumes) {
   EXPECT_EQ(withoutWallTimes(test::slurp(out / "metrics.csv")),
             withoutWallTimes(test::slurp(reference / "metrics.csv")));
   for (const std::string& broken : test::brokenFiles(out)) ADD_FAILURE() << broken;
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -2,7 +2,6 @@
 // bit-identical; every class of broken file gives one DatasetError naming the file, the 1-based line and
 // the field; no input, however mangled, crashes the reader.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
@@ -18,6 +17,7 @@
 
 #include "messages/csv.hpp"
 #include "messages/dataset.hpp"
+#include "tests/test_support.hpp"
 
 namespace coral::msg {
 namespace {
@@ -26,28 +26,14 @@ namespace fs = std::filesystem;
 
 const std::string kBadDir = std::string(CORAL_TEST_DATA) + "/bad_datasets/";
 
-// A fresh folder for one test, removed at the end.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-    for (char& c : name)
-      if (c == '/') c = '_';
-    path_ = (fs::temp_directory_path() / ("coral_dataset_" + std::to_string(::getpid()) + "_" + name)).string();
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const std::string& path() const { return path_; }
-  std::string operator/(const std::string& name) const { return path_ + "/" + name; }
-
- private:
-  std::string path_;
-};
+// A fresh folder for one test, named after it.
+test::ScratchDir scratchForTest() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = std::string(info->test_suite_name()) + "_" + info->name();
+  for (char& c : name)
+    if (c == '/') c = '_';
+  return test::ScratchDir("dataset_" + name);
+}
 
 std::string readText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -71,8 +57,8 @@ std::string bits(double v) {
 
 #define EXPECT_BITS(a, b) EXPECT_TRUE(sameBits((a), (b))) << bits(a) << " vs " << bits(b)
 
-std::string writeUrdf(const TempDir& dir) {
-  const std::string path = dir / "source_robot.urdf";
+std::string writeUrdf(const test::ScratchDir& dir) {
+  const std::string path = (dir / "source_robot.urdf").string();
   writeText(path, "<?xml version=\"1.0\"?>\n<robot name=\"test_robot\">\n  <link name=\"trunk\"/>\n</robot>\n");
   return path;
 }
@@ -263,7 +249,7 @@ void expectSameStreams(const Dataset& d, const Synthetic& s) {
 }
 
 TEST(Dataset, RoundTripIsBitExact) {
-  TempDir tmp;
+  const test::ScratchDir tmp = scratchForTest();
   const std::string urdf = writeUrdf(tmp);
   const DatasetMetadata meta = sampleMetadata();
   const Synthetic s = synthetic(20240611);
@@ -285,7 +271,7 @@ TEST(Dataset, RoundTripIsBitExact) {
 
 TEST(Dataset, StreamsARecordingLacksAreAbsent) {
   // A converted radar rig's recording: no joints, no contacts, no ground truth.
-  TempDir tmp;
+  const test::ScratchDir tmp = scratchForTest();
   DatasetMetadata meta;
   meta.source = "coral import";
   meta.scenario = "radar_rig";
@@ -327,7 +313,7 @@ TEST(Dataset, StreamsARecordingLacksAreAbsent) {
 }
 
 TEST(Dataset, WritesTheDocumentedFiles) {
-  TempDir tmp;
+  const test::ScratchDir tmp = scratchForTest();
   DatasetMetadata meta;
   meta.source = "coral sim";
   meta.scenario = "flat_loop";
@@ -377,7 +363,7 @@ TEST(Dataset, WritesTheDocumentedFiles) {
 }
 
 TEST(Dataset, ReadsTheSimulatorsGroundTruth) {
-  TempDir tmp;
+  const test::ScratchDir tmp = scratchForTest();
   writeDataset(tmp / "d", sampleMetadata(), writeUrdf(tmp), synthetic(1));
   // As sim/ground_truth.cpp writes it: a comment header, then t tx ty tz qx qy qz qw.
   writeText(tmp / "d/ground_truth.tum",
@@ -395,7 +381,7 @@ TEST(Dataset, ReadsTheSimulatorsGroundTruth) {
 }
 
 TEST(Dataset, FlushKeepsWhatWasWrittenWhileTheWriterIsOpen) {
-  TempDir tmp;
+  const test::ScratchDir tmp = scratchForTest();
   const Synthetic s = synthetic(3);
   DatasetWriter w(tmp / "d", sampleMetadata(), writeUrdf(tmp));
   for (int i = 0; i < 5; ++i) w.write(s.imu[i]), w.write(s.radar[i]);
@@ -407,7 +393,7 @@ TEST(Dataset, FlushKeepsWhatWasWrittenWhileTheWriterIsOpen) {
 }
 
 TEST(Dataset, WriterRefusesWhatTheReaderWouldReject) {
-  TempDir tmp;
+  const test::ScratchDir tmp = scratchForTest();
   const std::string urdf = writeUrdf(tmp);
   DatasetWriter w(tmp / "d", sampleMetadata(), urdf);
   w.write(ImuSample{1.0, {}, {}});
@@ -580,7 +566,7 @@ class BadDataset : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(BadDataset, OneClearError) {
   const BadCase& c = GetParam();
-  TempDir tmp;
+  const test::ScratchDir tmp = scratchForTest();
   const std::string dir = tmp / "d";
   writeGood(dir, writeUrdf(tmp));
   ASSERT_NO_THROW(readDataset(dir));
@@ -744,7 +730,7 @@ TEST(BadDatasetFolder, HandWrittenConverterOutput) {
 
 // No input crashes the reader: truncations and byte edits of every file give a Dataset or a DatasetError.
 TEST(Dataset, MangledFilesNeverCrash) {
-  TempDir tmp;
+  const test::ScratchDir tmp = scratchForTest();
   const std::string good = tmp / "good", dir = tmp / "d";
   writeGood(good, writeUrdf(tmp));
   std::mt19937_64 rng(99);

@@ -3,8 +3,6 @@
 // plus the TUM round trip of what it writes.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
@@ -210,10 +208,10 @@ TEST(EkfRio, FollowsAKnownTrajectoryFromANoiseFreeImuAndIdealRadar) {
 }
 
 TEST(EkfRio, StaysOnARecordedStairRun) {
-  const fs::path dir = test::tempDir("ekf_rio_stairs");
+  const test::ScratchDir dir("ekf_rio_stairs");
   // A recorded run: the stair scenario's first 8 s (standing, then up the first flight), simulated here.
-  test::recordScenario("stairs", 8.0, dir);
-  const msg::Dataset data = msg::readDataset(dir.string());
+  test::recordScenario("stairs", 8.0, dir.path());
+  const msg::Dataset data = msg::readDataset(dir.path().string());
   EkfRioOptions options;
   options.imu = imuNoiseFromMetadata(data.meta, data.directory);
   const EkfRioRun run = runEkfRio(data, options);
@@ -243,7 +241,6 @@ TEST(EkfRio, StaysOnARecordedStairRun) {
   EXPECT_GT(run.accepted + run.zero_velocity, run.scans * 3 / 4);
   EXPECT_LT(error.norm(), 0.3);  // about 5 % of the 5.7 m walked
   EXPECT_LT(rmse, 0.2);
-  fs::remove_all(dir);
 }
 
 TEST(EkfRio, CovarianceStaysSymmetricAndPositive) {
@@ -278,7 +275,8 @@ TEST(EkfRio, ImuNoiseComesFromTheMetadataAndAMissingKeyIsNamed) {
 }
 
 TEST(TumWriter, RoundTripsBitExactAndRefusesWhatTheReaderRejects) {
-  const fs::path path = fs::temp_directory_path() / ("coral_ekf_tum_" + std::to_string(::getpid()) + ".tum");
+  const test::ScratchDir dir("ekf_tum");
+  const fs::path path = dir / "poses.tum";
   std::vector<msg::PoseStamped> poses(3);
   for (int i = 0; i < 3; ++i) {
     poses[i].t = 0.05 * i + 1.0 / 3.0;
@@ -297,7 +295,6 @@ TEST(TumWriter, RoundTripsBitExactAndRefusesWhatTheReaderRejects) {
   EXPECT_THROW(msg::writeTum(path.string(), poses), msg::DatasetError);
   poses[2].t = 9.0, poses[2].position.x() = NAN;
   EXPECT_THROW(msg::writeTum(path.string(), poses), msg::DatasetError);
-  fs::remove(path);
 }
 
 }  // namespace

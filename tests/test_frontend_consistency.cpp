@@ -3,7 +3,6 @@
 // Criterion: no RANSAC's estimate has an error beyond 5 of its stated sigmas (on some body axis) in more than
 // 1 % of the scans, with each scenario's own seed and with one that is not in its file (21).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -14,11 +13,10 @@
 #include "experiments/frontend_report.hpp"
 #include "experiments/record_run.hpp"
 #include "sim/scenario.hpp"
+#include "tests/test_support.hpp"
 
 namespace coral {
 namespace {
-
-namespace fs = std::filesystem;
 
 struct Recording {
   const char* scenario;
@@ -29,15 +27,9 @@ experiments::FrontendReport recordAndScore(const Recording& recording) {
   const std::string name = recording.scenario;
   sim::Scenario scenario = sim::loadScenario((coral::sourceDir() / "scenarios" / (name + ".yaml")).string());
   if (recording.seed) scenario.seed = *recording.seed;
-  const fs::path out = fs::temp_directory_path() /
-                       ("coral_test_consistency_" + std::to_string(getpid()) + "_" + name + "_" +
-                        std::to_string(scenario.seed));
-  fs::remove_all(out);
-  fs::create_directories(out);
-  experiments::recordRun(scenario, out.string());
-  experiments::FrontendReport report = experiments::frontendReport(out.string());
-  fs::remove_all(out);
-  return report;
+  const test::ScratchDir out("test_consistency_" + name + "_" + std::to_string(scenario.seed));
+  experiments::recordRun(scenario, out.path().string());
+  return experiments::frontendReport(out.path().string());
 }
 
 class FrontendConsistency : public ::testing::TestWithParam<Recording> {};

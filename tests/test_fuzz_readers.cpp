@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -104,24 +105,24 @@ class FuzzReaders : public ::testing::Test {
  protected:
   // The valid inputs the cases start from: a 2 s recording of the flat loop, its estimate, and its bag.
   static void SetUpTestSuite() {
-    dir_ = coral::test::tempDir("fuzz_readers");
+    dir_.emplace("fuzz_readers");
     const auto scenario = coral::scenariosDir() / "flat_loop.yaml";
     const auto sim = coral::test::runCoral("sim " + scenario.string() + " --duration 2 --quiet --out " +
-                                           (dir_ / "run").string());
+                                           (*dir_ / "run").string());
     ASSERT_EQ(sim.status, 0) << sim.output;
-    const auto est = coral::test::runCoral("estimate " + (dir_ / "run").string() + " --method coral --out " +
-                                           (dir_ / "est").string());
+    const auto est = coral::test::runCoral("estimate " + (*dir_ / "run").string() + " --method coral --out " +
+                                           (*dir_ / "est").string());
     ASSERT_EQ(est.status, 0) << est.output;
-    const auto bag = coral::test::runCoral("export " + (dir_ / "run").string() + " --bag " +
-                                           (dir_ / "run.bag").string());
+    const auto bag = coral::test::runCoral("export " + (*dir_ / "run").string() + " --bag " +
+                                           (*dir_ / "run.bag").string());
     ASSERT_EQ(bag.status, 0) << bag.output;
   }
-  static void TearDownTestSuite() {
-    if (!::testing::UnitTest::GetInstance()->Failed()) fs::remove_all(dir_);
-  }
+  static void TearDownTestSuite() { dir_.reset(); }
 
   // Runs `cases` cases: each draws a mutator, lets `prepare` write the mutated input under `input` and
-  // return coral's arguments, then runs it in an empty `work`. Failed cases stay on disk for a rerun.
+  // return coral's arguments, then runs it in an empty `work`. A case that passed is removed at once (the
+  // cases would fill the disk); a failed one stays until the suite ends, and its log is printed. The cases
+  // are seeded: rerunning the test redoes them.
   template <typename Prepare>
   void fuzz(const std::string& reader, int cases, std::uint64_t seed, const std::vector<Mutator>& mutators,
             Prepare prepare) {
@@ -130,7 +131,7 @@ class FuzzReaders : public ::testing::Test {
     std::map<int, int> exits;  // how the cases ended, printed to show they reach past the first check
     for (int i = 0; i < cases; ++i) {
       const Mutator& m = coral::test::pick(rng, mutators);
-      const fs::path root = dir_ / (reader + "_" + std::to_string(i));
+      const fs::path root = *dir_ / (reader + "_" + std::to_string(i));
       fs::create_directories(root / "input");
       fs::create_directories(root / "work");
       const std::vector<std::string> args = prepare(rng, m, root / "input");
@@ -142,8 +143,8 @@ class FuzzReaders : public ::testing::Test {
         continue;
       }
       ++failures;
-      ADD_FAILURE() << reader << " case " << i << " (" << m.name << "): " << why << "; input and log in " << root
-                    << "\n" << readAll(root / "log.txt").substr(0, 2000);
+      ADD_FAILURE() << reader << " case " << i << " (" << m.name << "): " << why << "; its log:\n"
+                    << readAll(root / "log.txt").substr(0, 2000);
     }
     std::cout << reader << ": " << cases << " cases;";
     for (const auto& [code, n] : exits) std::cout << " exit " << code << ": " << n;
@@ -151,7 +152,7 @@ class FuzzReaders : public ::testing::Test {
     EXPECT_EQ(failures, 0) << reader << ": " << failures << " of " << cases << " cases failed";
   }
 
-  static inline fs::path dir_;
+  static inline std::optional<coral::test::ScratchDir> dir_;
 };
 
 TEST_F(FuzzReaders, ScenarioYaml) {
@@ -177,7 +178,7 @@ TEST_F(FuzzReaders, Dataset) {
   const std::vector<std::string> methods{"ekf-rio", "mono", "radar", "leg", "coral"};
   fuzz("dataset", kDatasetCases, 18, coral::test::yamlMutators(), [&](Rng& rng, const Mutator& m, const fs::path& in) {
     const fs::path data = in / "data";
-    fs::copy(dir_ / "run", data);
+    fs::copy(*dir_ / "run", data);
     const std::string& file = coral::test::pick(rng, files);
     writeAll(data / file, m.apply(rng, readAll(data / file)));
     return std::vector<std::string>{"estimate", data.string(), "--method", coral::test::pick(rng, methods),
@@ -187,8 +188,8 @@ TEST_F(FuzzReaders, Dataset) {
 
 TEST_F(FuzzReaders, Tum) {
   fuzz("tum", kTumCases, 19, coral::test::textMutators(), [&](Rng& rng, const Mutator& m, const fs::path& in) {
-    const std::string est = readAll(dir_ / "est" / "coral.tum");
-    const std::string gt = readAll(dir_ / "run" / "ground_truth.tum");
+    const std::string est = readAll(*dir_ / "est" / "coral.tum");
+    const std::string gt = readAll(*dir_ / "run" / "ground_truth.tum");
     const bool mutate_est = rng() % 2 == 0;
     writeAll(in / "est.tum", mutate_est ? m.apply(rng, est) : est);
     writeAll(in / "gt.tum", mutate_est ? gt : m.apply(rng, gt));
@@ -199,7 +200,7 @@ TEST_F(FuzzReaders, Tum) {
 }
 
 TEST_F(FuzzReaders, RosBag) {
-  const std::string bag = readAll(dir_ / "run.bag");
+  const std::string bag = readAll(*dir_ / "run.bag");
   fuzz("bag", kBagCases, 20, coral::test::textMutators(), [&](Rng& rng, const Mutator& m, const fs::path& in) {
     writeAll(in / "run.bag", m.apply(rng, bag));
     return std::vector<std::string>{"import", (in / "run.bag").string(), "--out", "out"};
@@ -209,9 +210,9 @@ TEST_F(FuzzReaders, RosBag) {
 // Memory running out is said as such, as bad input (exit 2), never a bare "std::bad_alloc": an IMU file of
 // 1 TB (sparse, so it takes no disk) is more than the case's address-space limit can read.
 TEST_F(FuzzReaders, RunningOutOfMemoryIsReported) {
-  const fs::path root = dir_ / "out_of_memory";
+  const fs::path root = *dir_ / "out_of_memory";
   fs::create_directories(root / "work");
-  fs::copy(dir_ / "run", root / "data");
+  fs::copy(*dir_ / "run", root / "data");
   std::error_code ec;
   fs::resize_file(root / "data" / "imu.csv", std::uintmax_t{1} << 40, ec);
   if (ec) GTEST_SKIP() << "cannot make a sparse 1 TB file here: " << ec.message();
@@ -220,7 +221,6 @@ TEST_F(FuzzReaders, RunningOutOfMemoryIsReported) {
   const std::string log = readAll(root / "log.txt");
   EXPECT_TRUE(o.exited && o.code == 2) << log;
   EXPECT_NE(log.find("error: coral estimate ran out of memory (std::bad_alloc)"), std::string::npos) << log;
-  fs::remove_all(root);
 }
 
 }  // namespace

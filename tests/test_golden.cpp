@@ -9,7 +9,6 @@
 // which rewrites tests/data/golden/ideal_runs.txt in the source tree; review its diff before committing.
 #include <gtest/gtest.h>
 #include <openssl/evp.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -108,10 +107,8 @@ std::map<std::string, std::string> readGolden() {
 }
 
 TEST(Golden, IdealRunsGiveTheStoredBytesAndScores) {
-  const fs::path out = fs::temp_directory_path() / ("coral_test_golden_" + std::to_string(getpid()));
-  fs::remove_all(out);
-  const std::map<std::string, std::string> actual = recordGoldenRuns(out);
-  fs::remove_all(out);
+  const test::ScratchDir out("test_golden");
+  const std::map<std::string, std::string> actual = recordGoldenRuns(out.path());
   ASSERT_GT(actual.size(), 20u);
   if (const char* regenerate = std::getenv("CORAL_REGENERATE_GOLDEN"); regenerate && std::string(regenerate) == "1") {
     fs::create_directories(kGoldenFile.parent_path());

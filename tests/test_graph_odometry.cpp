@@ -3,28 +3,31 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <filesystem>
 
 #include "estimator/graph_odometry.hpp"
 #include "eval/trajectory_metrics.hpp"
 #include "experiments/record_run.hpp"
 #include "common/source_paths.hpp"
+#include "tests/test_support.hpp"
 
 namespace coral {
 namespace {
 
-namespace fs = std::filesystem;
+// A recorded run and the folder it is in, which lives as long as the dataset: the leg methods read its robot.urdf.
+struct RecordedRun {
+  RecordedRun(const std::string& name, double duration) : dir("test_graph_" + name) {
+    sim::Scenario scenario = sim::loadScenario(coral::scenariosDir().string() + "/" + name + ".yaml");
+    scenario.duration = duration;
+    experiments::recordRun(scenario, dir.path().string());
+    data = msg::readDataset(dir.path().string());
+  }
+  test::ScratchDir dir;
+  msg::Dataset data;
+};
 
 const msg::Dataset& recorded(const std::string& name, double duration) {
-  static std::map<std::string, msg::Dataset> cache;
-  if (auto it = cache.find(name); it != cache.end()) return it->second;
-  sim::Scenario scenario = sim::loadScenario(coral::scenariosDir().string() + "/" + name + ".yaml");
-  scenario.duration = duration;
-  const fs::path out = fs::temp_directory_path() / ("coral_test_graph_" + name);
-  fs::remove_all(out);
-  fs::create_directories(out);
-  experiments::recordRun(scenario, out.string());
-  return cache.emplace(name, msg::readDataset(out.string())).first->second;
+  static std::map<std::string, RecordedRun> cache;  // the folders go when the process ends
+  return cache.try_emplace(name, name, duration).first->second.data;
 }
 
 class GraphOdometryOnRecordedRuns : public ::testing::TestWithParam<std::string> {};

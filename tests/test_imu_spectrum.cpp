@@ -14,6 +14,7 @@
 #include "sim/simulation.hpp"
 #include "sim/world.hpp"
 #include "common/source_paths.hpp"
+#include "tests/test_support.hpp"
 
 namespace {
 
@@ -40,7 +41,7 @@ msg::Dataset recorded(bool stand, double seconds, const fs::path& dir) {
 }
 
 TEST(ImuSpectrum, AtRestTheDatasheetFloorWhileTrottingTheGaitAboveIt) {
-  const fs::path base = fs::temp_directory_path() / ("coral_imu_spectrum_" + std::to_string(::getpid()));
+  const test::ScratchDir base("imu_spectrum");
   const double datasheet = sensors::ImuOptions{}.accel_noise_density;
   const msg::Dataset rest = recorded(true, 12.0, base / "rest");
   const msg::Dataset trot = recorded(false, 14.0, base / "trot");
@@ -59,7 +60,6 @@ TEST(ImuSpectrum, AtRestTheDatasheetFloorWhileTrottingTheGaitAboveIt) {
   EXPECT_NEAR(at_rest.rate, 100.0, 0.5);
   EXPECT_NEAR(floor_rest / datasheet, 1.0, 0.15);  // the white noise alone: the spectrum is right
   EXPECT_GT(gait_trot, 10.0 * gait_rest);           // trotting moves the trunk
-  fs::remove_all(base);
 }
 
 }  // namespace

@@ -20,8 +20,6 @@
 namespace coral {
 namespace {
 
-namespace fs = std::filesystem;
-
 // Lines 1-7; the first segment is line 8.
 const std::string kHead = "name: t\nseed: 1\nduration: 5\nspeed: 0.8\nroute:\n  width: 2\n  segments:\n";
 const std::string kSegment = "    - straight: {length: 5}\n";
@@ -124,7 +122,6 @@ TEST(ScenarioLimits, HeightFieldCells) {
 class DatasetLimits : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = test::tempDir("input_limits");
     urdf_ = (dir_ / "source.urdf").string();
     std::ofstream(urdf_) << "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n  <link name=\"trunk\"/>\n</robot>\n";
     msg::DatasetMetadata meta;
@@ -135,7 +132,6 @@ class DatasetLimits : public ::testing::Test {
     w.write(msg::ImuSample{0.01});
     w.flush();
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   std::string path(const std::string& name) const { return (dir_ / "d" / name).string(); }
   std::string metadata() const { return test::slurp(path("metadata.yaml")); }
@@ -163,7 +159,7 @@ class DatasetLimits : public ::testing::Test {
     return msg::DatasetError("(no error)", 0, "", "");
   }
 
-  fs::path dir_;
+  const test::ScratchDir dir_{"input_limits"};
   std::string urdf_;
 };
 
@@ -259,7 +255,8 @@ int lineIn(const std::string& text, const std::string& needle) {
 }
 
 int urdfErrorLine(const std::string& urdf, const std::string& name) {
-  const std::string path = (test::tempDir("input_limits_urdf") / name).string();
+  const test::ScratchDir dir("input_limits_urdf");
+  const std::string path = (dir / name).string();
   std::ofstream(path) << urdf;
   try {
     estimator::LegKinematics kin(path);

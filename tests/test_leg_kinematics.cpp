@@ -85,8 +85,8 @@ TEST(LegKinematics, FeetAndSpheresFromTheUrdf) {
   EXPECT_NEAR(f.p_B.x(), 0.4 + 0.34, 1e-12);
 }
 
-std::string writeTemp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + name;
+std::string writeTemp(const test::ScratchDir& dir, const std::string& name, const std::string& text) {
+  const std::string path = (dir / name).string();
   std::ofstream(path) << text;
   return path;
 }
@@ -101,10 +101,11 @@ std::string errorOf(const std::string& path) {
 }
 
 TEST(LegKinematics, ErrorsNameTheFileAndTheLinkOrJoint) {
-  const std::string missing = ::testing::TempDir() + "no_such_robot.urdf";
+  const test::ScratchDir dir("leg_kinematics_errors");
+  const std::string missing = (dir / "no_such_robot.urdf").string();
   EXPECT_NE(errorOf(missing).find(missing), std::string::npos);
 
-  const std::string garbage = writeTemp("garbage.urdf", "<robot name='x'><link></robot>");
+  const std::string garbage = writeTemp(dir, "garbage.urdf", "<robot name='x'><link></robot>");
   EXPECT_NE(errorOf(garbage).find("garbage.urdf"), std::string::npos);
 
   std::ifstream in(kUrdf);
@@ -115,7 +116,7 @@ TEST(LegKinematics, ErrorsNameTheFileAndTheLinkOrJoint) {
   // A knee renamed: the FL chain no longer holds the FL joints.
   std::string renamed = urdf;
   renamed.replace(renamed.find("\"FL_knee\""), 9, "\"FL_kneeX\"");
-  const std::string e1 = errorOf(writeTemp("renamed.urdf", renamed));
+  const std::string e1 = errorOf(writeTemp(dir, "renamed.urdf", renamed));
   EXPECT_NE(e1.find("renamed.urdf"), std::string::npos);
   EXPECT_NE(e1.find("FL_foot"), std::string::npos) << e1;
 
@@ -123,7 +124,7 @@ TEST(LegKinematics, ErrorsNameTheFileAndTheLinkOrJoint) {
   std::string no_sphere = urdf;
   const std::size_t at = no_sphere.find("<collision>", no_sphere.find("name=\"HR_shank\""));
   no_sphere.erase(at, no_sphere.find("</collision>", at) + 12 - at);
-  const std::string e2 = errorOf(writeTemp("no_sphere.urdf", no_sphere));
+  const std::string e2 = errorOf(writeTemp(dir, "no_sphere.urdf", no_sphere));
   EXPECT_NE(e2.find("HR_foot"), std::string::npos) << e2;
   EXPECT_NE(e2.find("sphere"), std::string::npos) << e2;
 
@@ -136,9 +137,9 @@ TEST(LegKinematics, ErrorsNameTheFileAndTheLinkOrJoint) {
 void checkFeetAgainstSimulator(const std::string& scenario) {
   // Every error mechanism off: this checks the kinematics' math against the simulator, which the mechanisms (encoder
   // offsets, gear wind-up, link lengths) exist to make differ.
-  const std::string dir = test::tempDir("leg_kinematics_" + scenario).string();
-  test::recordScenario(scenario, 6.0, dir, test::Sensors::kIdeal);
-  const msg::Dataset data = msg::readDataset(dir);
+  const test::ScratchDir dir("leg_kinematics_" + scenario);
+  test::recordScenario(scenario, 6.0, dir.path(), test::Sensors::kIdeal);
+  const msg::Dataset data = msg::readDataset(dir.path().string());
   const LegKinematics kin(data.urdf_path, data.meta.body_frame);
   double resolution = 0.0, noise = 0.0;
   for (const auto& [key, value] : data.meta.sensors) {
@@ -151,7 +152,7 @@ void checkFeetAgainstSimulator(const std::string& scenario) {
   std::vector<std::string> columns = {"t"};
   for (const char* leg : msg::kLegNames)
     for (const char* c : {"px", "py", "pz", "vx", "vy", "vz", "fx", "fy", "fz"}) columns.push_back(std::string(leg) + "_" + c);
-  msg::RowReader feet(dir + "/feet.csv", msg::RowReader::Format::kCsv, columns);
+  msg::RowReader feet((dir / "feet.csv").string(), msg::RowReader::Format::kCsv, columns);
 
   std::size_t j = 0, g = 0;
   int compared = 0;

@@ -257,14 +257,14 @@ VelocityErrors errorsOnRun(const std::string& scenario) {
   // Every error mechanism off: this checks the contact models' math against the simulator's truth, and the mechanisms
   // (encoder offsets, gear wind-up, contact detection, foot compression, slip) add errors of their own that the
   // estimator does not model.
-  const std::string dir = test::tempDir("leg_velocity_" + scenario).string();
-  test::recordScenario(scenario, 6.0, dir, test::Sensors::kIdeal);
-  const msg::Dataset data = msg::readDataset(dir);
+  const test::ScratchDir dir("leg_velocity_" + scenario);
+  test::recordScenario(scenario, 6.0, dir.path(), test::Sensors::kIdeal);
+  const msg::Dataset data = msg::readDataset(dir.path().string());
   const LegKinematics kin(data.urdf_path, data.meta.body_frame);
-  const std::string metadata = dir + "/metadata.yaml";
+  const std::string metadata = (dir / "metadata.yaml").string();
   LegVelocity point(kin, legVelocityOptions(data.meta, metadata, ContactModel::Point));
   LegVelocity rolling(kin, legVelocityOptions(data.meta, metadata, ContactModel::Rolling));
-  msg::RowReader truth(dir + "/ground_truth.csv", msg::RowReader::Format::kCsv,
+  msg::RowReader truth((dir / "ground_truth.csv").string(), msg::RowReader::Format::kCsv,
                        {"t", "vx", "vy", "vz", "vbx", "vby", "vbz", "wbx", "wby", "wbz"});
   const Eigen::Matrix3d R_BI = data.meta.T_BI.rotation.toRotationMatrix();
   VelocityErrors e;

@@ -5,25 +5,22 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "common/source_paths.hpp"
 #include "experiments/leg_velocity_scale.hpp"
 #include "experiments/record_run.hpp"
+#include "tests/test_support.hpp"
 
 namespace coral::experiments {
 namespace {
 
-namespace fs = std::filesystem;
-
 TEST(LegVelocityScale, IdealWorldsLegVelocityHasTheTruthsScaleAndAScaledTruthIsSeen) {
-  const fs::path dir = fs::temp_directory_path() / ("coral_leg_scale_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const test::ScratchDir dir("leg_scale");
   sim::Scenario sc = sim::loadScenario(coral::scenariosDir().string() + "/flat_loop.yaml");
   sc.sensors.mechanisms = sim::ErrorMechanisms::ideal();
   sc.duration = 6.0;
-  recordRun(sc, dir.string());
-  const LegVelocityScale s = legVelocityScale(dir.string());
+  recordRun(sc, dir.path().string());
+  const LegVelocityScale s = legVelocityScale(dir.path().string());
   std::cout << "ideal flat_loop, 6 s: slope " << s.slope_x << ", path ratio " << s.path_ratio << ", " << s.samples
             << " samples\n";
   EXPECT_GT(s.samples, 900);  // joints at 200 Hz, after the attitude filter starts
@@ -46,10 +43,9 @@ TEST(LegVelocityScale, IdealWorldsLegVelocityHasTheTruthsScaleAndAScaledTruthIsS
   }
   in.close();
   std::ofstream(dir / "ground_truth.csv") << scaled.str();
-  const LegVelocityScale faster = legVelocityScale(dir.string());
+  const LegVelocityScale faster = legVelocityScale(dir.path().string());
   EXPECT_NEAR(faster.slope_x, s.slope_x / 1.1, 1e-3);
   EXPECT_NEAR(faster.path_ratio, s.path_ratio / 1.1, 1e-3);
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -6,11 +6,11 @@
 
 #include <cmath>
 #include <filesystem>
-#include <unistd.h>
 
 #include "common/source_paths.hpp"
 #include "experiments/frontend_report.hpp"
 #include "experiments/record_run.hpp"
+#include "tests/test_support.hpp"
 
 namespace coral::experiments {
 namespace {
@@ -40,7 +40,7 @@ void print(const char* name, const MechanismFigures& f) {
 }
 
 TEST(MechanismFigures, IdealWorldIsCleanAndMultipathAndTheContactDetectorShow) {
-  const fs::path base = fs::temp_directory_path() / ("coral_mechanism_figures_" + std::to_string(::getpid()));
+  const test::ScratchDir base("mechanism_figures");
   const MechanismFigures ideal = recorded(sim::ErrorMechanisms::ideal(), base / "ideal");
   sim::ErrorMechanisms some = sim::ErrorMechanisms::ideal();
   some.radar_multipath = true;
@@ -79,7 +79,6 @@ TEST(MechanismFigures, IdealWorldIsCleanAndMultipathAndTheContactDetectorShow) {
     EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << back[i].figure << ": " << a << " vs " << b;
   }
   EXPECT_TRUE(std::isnan(back.back().value));
-  fs::remove_all(base);
 }
 
 }  // namespace

@@ -15,9 +15,9 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(MujocoMessages, AnErrorIsAnExceptionAndNothingIsLoggedInTheWorkingDirectory) {
-  const fs::path dir = test::tempDir("test_mujoco_messages");
+  const test::ScratchDir dir("test_mujoco_messages");
   const fs::path before = fs::current_path();
-  fs::current_path(dir);
+  fs::current_path(dir.path());
   installMujocoMessageHandlers();
   installMujocoMessageHandlers();  // a second call changes nothing
   testing::internal::CaptureStderr();
@@ -32,18 +32,16 @@ TEST(MujocoMessages, AnErrorIsAnExceptionAndNothingIsLoggedInTheWorkingDirectory
   }
   EXPECT_FALSE(fs::exists(dir / "MUJOCO_LOG.TXT"));
   fs::current_path(before);
-  fs::remove_all(dir);
 }
 
 // While a MujocoWarningLog lives, each warning is kept with the simulated time of its mjData (and still
 // printed); the innermost log takes them, and the outer one again once the inner is gone.
 TEST(MujocoMessages, AWarningLogKeepsEachWarningWithItsSimulatedTime) {
-  const fs::path dir = test::tempDir("test_mujoco_warning_log");
+  const test::ScratchDir dir("test_mujoco_warning_log");
   std::ofstream(dir / "ball.xml") << "<mujoco><worldbody><body><freejoint/><geom size='0.1'/></body></worldbody>"
                                      "</mujoco>";
   char error[256] = "";
   mjModel* model = mj_loadXML((dir / "ball.xml").c_str(), nullptr, error, sizeof(error));
-  fs::remove_all(dir);
   ASSERT_NE(model, nullptr) << error;
   mjData* data = mj_makeData(model);
   testing::internal::CaptureStderr();

@@ -2,9 +2,6 @@
 // of the table runs through the same streaming interface, and a dataset without a stream a method needs is
 // refused with the method's and the stream's names.
 #include <gtest/gtest.h>
-#include <unistd.h>
-
-#include <filesystem>
 
 #include "common/source_paths.hpp"
 #include "estimator/method_table.hpp"
@@ -12,23 +9,27 @@
 #include "experiments/record_run.hpp"
 #include "messages/dataset.hpp"
 #include "sim/scenario.hpp"
+#include "tests/test_support.hpp"
 
 namespace coral {
 namespace {
 
-namespace fs = std::filesystem;
-
-const msg::Dataset& shortRun() {
-  static const msg::Dataset data = [] {
-    const fs::path out = fs::temp_directory_path() / ("coral_test_replay_" + std::to_string(getpid()));
-    fs::remove_all(out);
-    fs::create_directories(out);
+// 3 s of the stairs and the folder they are in, which lives as long as the dataset: the leg methods read its
+// robot.urdf.
+struct ShortRun {
+  ShortRun() : dir("test_replay") {
     sim::Scenario scenario = sim::loadScenario((scenariosDir() / "stairs.yaml").string());
     scenario.duration = 3.0;
-    experiments::recordRun(scenario, out.string());
-    return msg::readDataset(out.string());  // the folder stays: the leg methods read its robot.urdf
-  }();
-  return data;
+    experiments::recordRun(scenario, dir.path().string());
+    data = msg::readDataset(dir.path().string());
+  }
+  test::ScratchDir dir;
+  msg::Dataset data;
+};
+
+const msg::Dataset& shortRun() {
+  static const ShortRun run;  // the folder goes when the process ends
+  return run.data;
 }
 
 TEST(MethodTable, NamesEveryMethodOnceWithItsFactory) {

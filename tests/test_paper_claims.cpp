@@ -5,7 +5,6 @@
 // README "The paper's claims on the simulation" says why.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +16,7 @@
 #include "experiments/scenario_run.hpp"
 #include "sim/scenario.hpp"
 #include "common/source_paths.hpp"
+#include "tests/test_support.hpp"
 
 namespace coral {
 namespace {
@@ -30,10 +30,8 @@ std::vector<experiments::ScenarioScores> runAll() {
   for (const std::string& v : experiments::ablationVariants()) options.variants.push_back(estimator::parseVariant(v));
   for (const char* path : {"scenarios/stairs.yaml", "scenarios/stress/occlusion.yaml", "scenarios/stress/ice.yaml"}) {
     const sim::Scenario scenario = sim::loadScenario(coral::sourceDir().string() + "/" + path);
-    const fs::path out = fs::temp_directory_path() / ("coral_test_claims_" + std::to_string(getpid()) + "_" + scenario.name);
-    fs::remove_all(out);
-    fs::create_directories(out);
-    const experiments::ScenarioRun run = experiments::runScenario(scenario, options, out.string());
+    const test::ScratchDir out("test_claims_" + scenario.name);
+    const experiments::ScenarioRun run = experiments::runScenario(scenario, options, out.path().string());
     EXPECT_FALSE(run.anyFailure()) << scenario.name;
     experiments::ScenarioScores scores;
     scores.scenario = scenario.name;
@@ -86,11 +84,11 @@ TEST(PaperClaims, AblateWritesTheTablesFromParallelRuns) {
   EXPECT_EQ(ablation().table2.rows.size(), 3u * 5u);
   EXPECT_EQ(ablation().table3.rows.size(), 3u);
   EXPECT_EQ(ablation().table4.rows.size(), 3u * 2u);
-  const fs::path out = fs::temp_directory_path() / ("coral_test_ablate_" + std::to_string(getpid()));
-  fs::remove_all(out);
+  const test::ScratchDir dir("test_ablate");
+  const fs::path out = dir / "out", log = dir / "ablate.log";
   const std::string command = std::string(CORAL_BINARY) + " ablate --scenarios stairs,occlusion --duration 6 --jobs 2 --out " +
-                              out.string() + " > " + (out.string() + ".log") + " 2>&1";
-  EXPECT_EQ(std::system(command.c_str()), 0) << "see " << out << ".log";
+                              out.string() + " > " + log.string() + " 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0) << test::slurp(log);
   for (const char* file : {"tables.md", "claims.md", "table2.csv", "table2.tex", "table3.csv", "table4.tex"})
     EXPECT_TRUE(fs::exists(out / file)) << file;
   std::ifstream tables(out / "tables.md");

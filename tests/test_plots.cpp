@@ -41,13 +41,7 @@ std::vector<msg::PoseStamped> circle() {
 
 class PlotTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = (fs::temp_directory_path() / ("coral_plots_" + std::to_string(::getpid()))).string();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string dir_;
+  const ScratchDir dir_{"plots"};
 };
 
 TEST_F(PlotTest, TrajectoryViewsAreValidImagesNamingEveryMethod) {
@@ -61,7 +55,7 @@ TEST_F(PlotTest, TrajectoryViewsAreValidImagesNamingEveryMethod) {
   render::PlotOptions options;
   options.width = 640, options.height = 480;
   options.title = "circle it's";  // a quote must not break gnuplot's string
-  const auto files = render::plotTrajectories(dir_ + "/traj", truth, {coral, variant}, "as given", options);
+  const auto files = render::plotTrajectories((dir_ / "traj").string(), truth, {coral, variant}, "as given", options);
   ASSERT_EQ(files.size(), 4u);
   for (const std::string& f : files) {
     const std::string bytes = slurp(f);
@@ -95,19 +89,20 @@ TEST_F(PlotTest, ErrorOverTimeOfAnAlignedEstimate) {
   const render::ErrorSeries error = render::positionErrorOverTime(leg, truth);
   ASSERT_EQ(error.t.size(), leg.poses.size());
   for (std::size_t i = 0; i < error.t.size(); ++i) EXPECT_NEAR(error.value[i], 0.03 * error.t[i], 1e-6);
-  const auto files = render::plotErrorOverTime(dir_ + "/ate", {error}, "position error (m)");
+  const auto files = render::plotErrorOverTime((dir_ / "ate").string(), {error}, "position error (m)");
   ASSERT_EQ(files.size(), 2u);
   EXPECT_EQ(slurp(files[0]).substr(1, 3), "PNG");
   EXPECT_NE(slurp(files[1]).find("position error (m)"), std::string::npos);
 }
 
 TEST_F(PlotTest, BadInputIsRefusedClearly) {
-  EXPECT_THROW(render::plotTrajectories(dir_ + "/x", {}, {}, ""), std::invalid_argument);
-  EXPECT_THROW(render::plotTrajectories(dir_ + "/x", circle(), {{"coral", {}}}, ""), std::invalid_argument);
-  EXPECT_THROW(render::plotErrorOverTime(dir_ + "/x", {}, "m"), std::invalid_argument);
-  EXPECT_THROW(render::plotErrorOverTime(dir_ + "/x", {{"coral", {0.0, 1.0}, {0.5}}}, "m"), std::invalid_argument);
+  const std::string x = (dir_ / "x").string();
+  EXPECT_THROW(render::plotTrajectories(x, {}, {}, ""), std::invalid_argument);
+  EXPECT_THROW(render::plotTrajectories(x, circle(), {{"coral", {}}}, ""), std::invalid_argument);
+  EXPECT_THROW(render::plotErrorOverTime(x, {}, "m"), std::invalid_argument);
+  EXPECT_THROW(render::plotErrorOverTime(x, {{"coral", {0.0, 1.0}, {0.5}}}, "m"), std::invalid_argument);
   try {  // gnuplot cannot write into a folder that does not exist: its own words come back
-    render::plotErrorOverTime(dir_ + "/no/such/folder/x", {{"coral", {0.0, 1.0}, {0.5, 0.6}}}, "m");
+    render::plotErrorOverTime((dir_ / "no/such/folder/x").string(), {{"coral", {0.0, 1.0}, {0.5, 0.6}}}, "m");
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("gnuplot failed"), std::string::npos) << e.what();

@@ -14,6 +14,7 @@
 #include "common/source_paths.hpp"
 #include "experiments/record_run.hpp"
 #include "sim/scenario.hpp"
+#include "tests/test_support.hpp"
 
 namespace coral {
 namespace {
@@ -33,7 +34,7 @@ std::string sha256(const fs::path& file) {
 TEST(RadarGolden, IdealProfileRecordsTheEarlierRadarBitForBit) {
   std::ifstream sums(std::string(CORAL_TEST_DATA) + "/radar_ideal_golden.sha256");
   ASSERT_TRUE(sums.good());
-  const fs::path root = fs::temp_directory_path() / ("coral_radar_golden_" + std::to_string(::getpid()));
+  const test::ScratchDir root("radar_golden");
   int checked = 0;
   for (const char* name : {"stairs", "actors"}) {
     sim::Scenario scenario = sim::loadScenario((sourceDir() / "scenarios" / (std::string(name) + ".yaml")).string());
@@ -50,7 +51,6 @@ TEST(RadarGolden, IdealProfileRecordsTheEarlierRadarBitForBit) {
     ++checked;
   }
   EXPECT_EQ(checked, 6);
-  fs::remove_all(root);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 #include "render/run_renderer.hpp"
@@ -17,6 +18,7 @@
 #include "experiments/record_run.hpp"
 #include "sim/scenario.hpp"
 #include "common/source_paths.hpp"
+#include "tests/test_support.hpp"
 
 namespace {
 
@@ -42,15 +44,13 @@ class RenderTest : public ::testing::Test {
   // 3 s of the actors scenario (parked cars, a pedestrian coming towards the robot) and one estimate,
   // the ground truth at 20 Hz with a sideways drift of 0.1 m/s, as estimates/coral.tum.
   static void SetUpTestSuite() {
-    dir_ = (fs::temp_directory_path() / ("coral_render_" + std::to_string(::getpid()))).string();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    scratch_.emplace("render");
     sim::Scenario scenario = sim::loadScenario(kRoot + "/scenarios/actors.yaml");
     scenario.duration = 3.0;
-    experiments::recordRun(scenario, dir_);
-    const std::vector<msg::PoseStamped> truth = msg::readTum(dir_ + "/ground_truth.tum");
-    fs::create_directories(dir_ + "/estimates");
-    std::ofstream est(dir_ + "/estimates/coral.tum");
+    experiments::recordRun(scenario, dir());
+    const std::vector<msg::PoseStamped> truth = msg::readTum(dir() + "/ground_truth.tum");
+    fs::create_directories(dir() + "/estimates");
+    std::ofstream est(dir() + "/estimates/coral.tum");
     for (std::size_t i = 0; i < truth.size(); i += 50) {
       const msg::PoseStamped& p = truth[i];
       est << p.t << ' ' << p.position.x() - truth[0].position.x() << ' '
@@ -58,20 +58,20 @@ class RenderTest : public ::testing::Test {
           << " 0 0 0 1\n";
     }
   }
-  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static void TearDownTestSuite() { scratch_.reset(); }
 
-  static std::string dir_;
+  static std::string dir() { return scratch_->path().string(); }  // the run folder
+  static inline std::optional<test::ScratchDir> scratch_;
 };
-std::string RenderTest::dir_;
 
 TEST_F(RenderTest, ClipDecodesWithTheExpectedFramesAndChangesOverTime) {
-  const render::RunRecording run = render::readRunRecording(dir_);
+  const render::RunRecording run = render::readRunRecording(dir());
   ASSERT_EQ(run.estimates.size(), 1u);
   render::RenderOptions options;
   options.width = 320, options.height = 240;
   render::RunRenderer renderer(run, kRobot, options);
   EXPECT_TRUE(renderer.notes().empty()) << renderer.notes().front();
-  const std::string video = dir_ + "/clip.mp4";
+  const std::string video = dir() + "/clip.mp4";
   render::VideoOptions vo;
   vo.fps = 10.0;
   render::VideoWriter writer(video, 320, 240, vo);
@@ -123,11 +123,11 @@ TEST_F(RenderTest, ChunkedRenderMatchesOneRenderer) {
   render::VideoRequest request;
   request.width = 320, request.height = 240;
   request.start = 1.0;
-  const std::string one = dir_ + "/one.mp4", two = dir_ + "/two.mp4";
-  const render::VideoResult a = render::renderVideo(dir_, one, request, kRobot);
+  const std::string one = dir() + "/one.mp4", two = dir() + "/two.mp4";
+  const render::VideoResult a = render::renderVideo(dir(), one, request, kRobot);
   request.jobs = 2;
   long calls = 0, last = 0;
-  const render::VideoResult b = render::renderVideo(dir_, two, request, kRobot, [&](long k, long frames) {
+  const render::VideoResult b = render::renderVideo(dir(), two, request, kRobot, [&](long k, long frames) {
     EXPECT_EQ(k, last + 1);
     EXPECT_EQ(frames, a.frames);
     ++calls, last = k;
@@ -168,7 +168,7 @@ TEST_F(RenderTest, ChunkedRenderMatchesOneRenderer) {
 }
 
 TEST_F(RenderTest, SameInstantSamePixelsWhateverCameFirst) {
-  const render::RunRecording run = render::readRunRecording(dir_);
+  const render::RunRecording run = render::readRunRecording(dir());
   render::RenderOptions options;
   options.width = 160, options.height = 120;
   options.camera = render::CameraView::Overview;
@@ -179,7 +179,7 @@ TEST_F(RenderTest, SameInstantSamePixelsWhateverCameFirst) {
   renderer.render(2.0, b);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, other);
-  const std::string png = dir_ + "/still.png";
+  const std::string png = dir() + "/still.png";
   render::writePng(png, 160, 120, a);
   std::ifstream in(png, std::ios::binary);
   char signature[8] = {};
@@ -190,7 +190,7 @@ TEST_F(RenderTest, SameInstantSamePixelsWhateverCameFirst) {
 // Culling leaves out only geoms that write no pixel: the frames are the same bytes either way, behind the
 // robot and from above, with the parked cars, the pedestrian, the paths and the radar points.
 TEST_F(RenderTest, CullingTheUnseenGeomsLeavesTheFramesAsTheyWere) {
-  const render::RunRecording run = render::readRunRecording(dir_);
+  const render::RunRecording run = render::readRunRecording(dir());
   // One renderer at a time: each makes its own context current on this thread when it is made.
   auto frames = [&](render::CameraView camera, bool cull) {
     render::RenderOptions options;
@@ -213,7 +213,7 @@ TEST_F(RenderTest, CullingTheUnseenGeomsLeavesTheFramesAsTheyWere) {
 }
 
 TEST_F(RenderTest, EstimatesAreDrawnAlignedAtTheirFirstPose) {
-  const render::RunRecording run = render::readRunRecording(dir_);
+  const render::RunRecording run = render::readRunRecording(dir());
   const auto aligned = render::alignAtFirstPose(run.estimates[0].poses, run.dataset.ground_truth);
   const msg::PoseStamped truth0 = render::poseAt(run.dataset.ground_truth, aligned.front().t);
   EXPECT_LT((aligned.front().position - truth0.position).norm(), 1e-9);
@@ -225,14 +225,14 @@ TEST_F(RenderTest, EstimatesAreDrawnAlignedAtTheirFirstPose) {
 
 TEST_F(RenderTest, MissingRunFolderOrTrajectoryIsAClearError) {
   try {
-    render::readRunRecording(dir_ + "/nowhere");
+    render::readRunRecording(dir() + "/nowhere");
     FAIL() << "no error";
   } catch (const msg::DatasetError& e) {
     EXPECT_NE(std::string(e.what()).find("nowhere: no such run folder"), std::string::npos) << e.what();
   }
-  const std::string copy = dir_ + "_no_truth";
-  fs::remove_all(copy);
-  fs::copy(dir_, copy, fs::copy_options::recursive);
+  const test::ScratchDir scratch("render_no_truth");
+  const std::string copy = scratch.path().string();
+  fs::copy(dir(), copy, fs::copy_options::recursive);
   fs::remove(copy + "/ground_truth.tum");
   try {
     render::readRunRecording(copy);
@@ -240,7 +240,7 @@ TEST_F(RenderTest, MissingRunFolderOrTrajectoryIsAClearError) {
   } catch (const msg::DatasetError& e) {
     EXPECT_NE(std::string(e.what()).find("ground_truth.tum: missing"), std::string::npos) << e.what();
   }
-  fs::copy_file(dir_ + "/ground_truth.tum", copy + "/ground_truth.tum");
+  fs::copy_file(dir() + "/ground_truth.tum", copy + "/ground_truth.tum");
   { std::ofstream(copy + "/actors.csv", std::ios::app) << "9,1,2\n"; }
   try {
     render::readRunRecording(copy);
@@ -248,7 +248,6 @@ TEST_F(RenderTest, MissingRunFolderOrTrajectoryIsAClearError) {
   } catch (const msg::DatasetError& e) {
     EXPECT_NE(std::string(e.what()).find("actors.csv:"), std::string::npos) << e.what();
   }
-  fs::remove_all(copy);
 }
 
 }  // namespace

@@ -19,8 +19,6 @@
 namespace coral::msg {
 namespace {
 
-namespace fs = std::filesystem;
-
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof(a)) == 0; }
 
 std::string errorOf(const std::function<void()>& read) {
@@ -33,10 +31,10 @@ std::string errorOf(const std::function<void()>& read) {
 }
 
 TEST(RunFolder, GroundTruthTwistReadsBackBitForBit) {
-  const fs::path dir = test::tempDir("run_folder_twist");
+  const test::ScratchDir dir("run_folder_twist");
   std::vector<TrunkTruth> written;
   {
-    GroundTruthFiles files(dir.string());
+    GroundTruthFiles files(dir.path().string());
     for (int k = 0; k < 3; ++k) {
       TrunkTruth s;
       s.t = 0.001 * k + 0.1;
@@ -71,11 +69,10 @@ TEST(RunFolder, GroundTruthTwistReadsBackBitForBit) {
   EXPECT_EQ(feet.substr(0, feet.find(',')), "t");
   EXPECT_NE(feet.find("\n0.1,0,0,0,"), std::string::npos) << feet;
   EXPECT_NE(feet.find(",1,2,3\n"), std::string::npos) << feet;
-  fs::remove_all(dir);
 }
 
 TEST(RunFolder, GroundTruthTwistNamesABadField) {
-  const fs::path dir = test::tempDir("run_folder_bad_twist");
+  const test::ScratchDir dir("run_folder_bad_twist");
   const std::string path = (dir / run_file::kTrunkTwist).string();
   std::ofstream(path) << "t,vx,vy,vz,vbx,vby,vbz,wbx,wby,wbz\n0,0,0,0,0,0,0,0,0,0\n0.1,0,0,0,0,x,0,0,0,0\n";
   EXPECT_NE(errorOf([&] { readTrunkTwist(path); }).find("ground_truth.csv:3: field 'vby': not a number"),
@@ -83,11 +80,10 @@ TEST(RunFolder, GroundTruthTwistNamesABadField) {
   std::ofstream(path) << "t,vx,vy,vz,vbx,vby,vbz,wbx,wby,wbz\n0,0,0,0,0,0,0,0,0,0\n0,0,0,0,0,0,0,0,0,0\n";
   EXPECT_NE(errorOf([&] { readTrunkTwist(path); }).find(":3: field 't': time not strictly increasing"),
             std::string::npos);
-  fs::remove_all(dir);
 }
 
 TEST(RunFolder, RadarTruthReadsBackAgainstTheScans) {
-  const fs::path dir = test::tempDir("run_folder_radar_truth");
+  const test::ScratchDir dir("run_folder_radar_truth");
   std::vector<RadarScan> scans(3);
   for (std::size_t s = 0; s < scans.size(); ++s) scans[s].t = 0.05 * static_cast<double>(s);
   scans[0].points.resize(2);
@@ -99,7 +95,7 @@ TEST(RunFolder, RadarTruthReadsBackAgainstTheScans) {
   b.v_R = Eigen::Vector3d(1, 2, 3);
   b.points = {{RadarPointSource::Multipath, false, 7.25, -0.5, -0.1, -2.0, -1}};
   {
-    RadarTruthWriter writer(dir.string());
+    RadarTruthWriter writer(dir.path().string());
     writer.write(0, scans[0].t, a);
     writer.write(1, scans[1].t, RadarTruthScan{});
     writer.write(2, scans[2].t, b);
@@ -130,14 +126,13 @@ TEST(RunFolder, RadarTruthReadsBackAgainstTheScans) {
   std::ofstream(path) << text;
   EXPECT_NE(errorOf([&] { readRadarTruth(path, scans); }).find(":4: field 'source': expected static, actor"),
             std::string::npos);
-  fs::remove_all(dir);
 }
 
 TEST(RunFolder, ActorPosesReadBack) {
-  const fs::path dir = test::tempDir("run_folder_actors");
+  const test::ScratchDir dir("run_folder_actors");
   const std::vector<std::string> bodies = {"actor_0", "actor_1"};
   {
-    ActorPoseWriter writer(dir.string(), bodies);
+    ActorPoseWriter writer(dir.path().string(), bodies);
     const double p0[6] = {1, 2, 3, 4, 5, 6}, q0[8] = {1, 0, 0, 0, 0.5, 0.5, 0.5, 0.5};
     const double p1[6] = {1.5, 2, 3, 4, 5, 6.25}, q1[8] = {1, 0, 0, 0, 0, 1, 0, 0};
     writer.write(0.0, p0, q0);
@@ -157,12 +152,11 @@ TEST(RunFolder, ActorPosesReadBack) {
   { std::ofstream(path, std::ios::app) << "0.005,1,2,3,4,5,6,1,0,0,0,1,0,0,0\n"; }
   EXPECT_NE(errorOf([&] { readActors(path); }).find("actors.csv:4: field 't': time going backwards"),
             std::string::npos);
-  fs::remove_all(dir);
 }
 
 // A CSV field that holds separators, quotes or line breaks is quoted by appendCsvField and read back whole.
 TEST(CsvField, QuotedFieldsReadBackWhole) {
-  const fs::path dir = test::tempDir("csv_field");
+  const test::ScratchDir dir("csv_field");
   const std::vector<std::string> texts = {"plain", "a, b", "say \"hi\"", "two\nlines", "", "\"", "x,\r\ny"};
   std::string file = "n,text,after\n";
   for (std::size_t i = 0; i < texts.size(); ++i) {
@@ -199,7 +193,6 @@ TEST(CsvField, QuotedFieldsReadBackWhole) {
             std::string::npos);
   EXPECT_NE(firstRowError("1,\"a\"b,end\n").find("bad quoting: text after the closing quote of field 2"),
             std::string::npos);
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -15,10 +15,8 @@
 namespace coral::sim {
 namespace {
 
-namespace fs = std::filesystem;
-
 TEST(RunSummary, EscapesNamesAndReasonsAndNamesAFileItCannotWrite) {
-  const fs::path dir = test::tempDir("test_run_summary");
+  const test::ScratchDir dir("test_run_summary");
   RunSummary s;
   s.scenario = "a \"quoted\"\nname\\";
   s.seed = 18446744073709551615ull;
@@ -38,7 +36,6 @@ TEST(RunSummary, EscapesNamesAndReasonsAndNamesAFileItCannotWrite) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("nowhere/summary.json"), std::string::npos) << e.what();
   }
-  fs::remove_all(dir);
 }
 
 // A fault that would begin after the run ended (here: the route is done long before) is a warning in the
@@ -77,12 +74,11 @@ TEST(RunSummary, KeepsMujocoWarningsWithTheirSimulatedTime) {
   EXPECT_EQ(summary.warnings[0].rfind("t = 0.50", 0), 0u) << summary.warnings[0];
   EXPECT_NE(summary.warnings[0].find("MuJoCo: Nan, Inf or huge value in QVEL"), std::string::npos)
       << summary.warnings[0];
-  const fs::path dir = test::tempDir("test_run_summary_mujoco");
+  const test::ScratchDir dir("test_run_summary_mujoco");
   writeSummary(summary, (dir / "summary.json").string());
   std::ifstream in(dir / "summary.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j["warnings"][0].get<std::string>(), summary.warnings[0]);
-  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -260,20 +260,18 @@ TEST(Profiles, IdealGivesThePlainSensorsBitForBitAndTheMetadataListsWhatWasOn) {
   plain.imu.errors.enabled = plain.encoders.compliance.enabled = plain.encoders.zero_offsets.enabled = false;
   plain.contacts.detector.enabled = false;
   plain.radar.cell_elevation = plain.radar.multipath = plain.radar.signal_levels = false;
-  const fs::path a = tempDir("sensor_errors_ideal"), b = tempDir("sensor_errors_plain"),
-                 c = tempDir("sensor_errors_realistic");
-  record(ideal, sensors::sensorOptions(ideal), a);
-  record(ideal, plain, b);
-  record(realistic, sensors::sensorOptions(realistic), c);
+  const ScratchDir a("sensor_errors_ideal"), b("sensor_errors_plain"), c("sensor_errors_realistic");
+  record(ideal, sensors::sensorOptions(ideal), a.path());
+  record(ideal, plain, b.path());
+  record(realistic, sensors::sensorOptions(realistic), c.path());
   for (const char* file : {"radar.csv", "radar_scans.csv", "imu.csv", "joints.csv", "contacts.csv"})
     EXPECT_TRUE(slurp(a / file) == slurp(b / file)) << file;
   for (const char* file : {"imu.csv", "joints.csv", "contacts.csv"})
     EXPECT_FALSE(slurp(a / file) == slurp(c / file)) << file;
-  EXPECT_EQ(msg::readDataset(a.string()).meta.mechanisms, "none");
-  const std::string on = msg::readDataset(c.string()).meta.mechanisms;
+  EXPECT_EQ(msg::readDataset(a.path().string()).meta.mechanisms, "none");
+  const std::string on = msg::readDataset(c.path().string()).meta.mechanisms;
   for (const char* name : {"imu_errors", "drive_train_compliance", "kinematic_calibration", "contact_detector"})
     EXPECT_NE(on.find(name), std::string::npos) << on;
-  fs::remove_all(a), fs::remove_all(b), fs::remove_all(c);
 }
 
 }  // namespace

@@ -155,9 +155,9 @@ sensors::SensorCounts record(const sim::Scenario& sc, const fs::path& dir, doubl
 }
 
 TEST(SensorSuite, RecordsADatasetTheReaderLoadsAtTheConfiguredRates) {
-  const fs::path dir = tempDir("sensors_rates");
-  const auto counts = record(scenario(), dir, 3.0);
-  const msg::Dataset ds = msg::readDataset(dir.string());
+  const ScratchDir dir("sensors_rates");
+  const auto counts = record(scenario(), dir.path(), 3.0);
+  const msg::Dataset ds = msg::readDataset(dir.path().string());
   EXPECT_EQ(static_cast<long>(ds.radar.size()), counts.radar_scans);
   EXPECT_NEAR(static_cast<double>(ds.radar.size()), 3.0 * 20, 1);
   EXPECT_NEAR(static_cast<double>(ds.imu.size()), 3.0 * 100, 1);
@@ -171,20 +171,18 @@ TEST(SensorSuite, RecordsADatasetTheReaderLoadsAtTheConfiguredRates) {
   std::vector<int> n = counts.points_per_scan;
   std::sort(n.begin(), n.end());
   EXPECT_GT(n[n.size() / 2], 10);
-  fs::remove_all(dir);
 }
 
 TEST(SensorSuite, TheScenarioSetsTheRadarMountAndTheMetadataCarriesIt) {
   const auto sc = scenario("sensors:\n  radar: {mount_offset: [0, 0, 0.1], mount_rpy: [0, -10, 90]}\n");
-  const fs::path dir = tempDir("sensors_mount");
+  const ScratchDir dir("sensors_mount");
   sim::World world(sc, kRobot);
-  sensors::SensorSuite suite(world, sensors::sensorOptions(sc), dir.string(), kUrdf);
+  sensors::SensorSuite suite(world, sensors::sensorOptions(sc), dir.path().string(), kUrdf);
   const msg::Extrinsic& t = suite.metadata().T_BR;
   EXPECT_NEAR(t.translation.z(), 0.05 + 0.1, 1e-12);  // the site is 0.05 m over the trunk centre
   const Eigen::Vector3d boresight = t.rotation * Eigen::Vector3d::UnitX();
   EXPECT_NEAR(boresight.y(), std::cos(10.0 * M_PI / 180.0), 1e-9);  // looking left, tilted 10 deg up
   EXPECT_NEAR(boresight.z(), std::sin(10.0 * M_PI / 180.0), 1e-9);
-  fs::remove_all(dir);
 }
 
 TEST(SensorSuite, NeverChangesThePhysics) {
@@ -208,28 +206,27 @@ TEST(SensorSuite, NeverChangesThePhysics) {
 }
 
 TEST(SensorSuite, SameSeedGivesBitIdenticalDatasetsAndAnotherSeedDoesNot) {
-  const fs::path a = tempDir("sensors_seed_a"), b = tempDir("sensors_seed_b"), c = tempDir("sensors_seed_c");
-  record(scenario(), a, 2.0);
-  record(scenario(), b, 2.0);
-  record(scenario("", 8.0, 12), c, 2.0);
+  const ScratchDir a("sensors_seed_a"), b("sensors_seed_b"), c("sensors_seed_c");
+  record(scenario(), a.path(), 2.0);
+  record(scenario(), b.path(), 2.0);
+  record(scenario("", 8.0, 12), c.path(), 2.0);
   for (const char* file : {"radar.csv", "radar_scans.csv", "imu.csv", "joints.csv", "contacts.csv", "metadata.yaml"}) {
     EXPECT_TRUE(slurp(a / file) == slurp(b / file)) << file;
   }
   EXPECT_FALSE(slurp(a / "imu.csv") == slurp(c / "imu.csv"));
   EXPECT_FALSE(slurp(a / "radar.csv") == slurp(c / "radar.csv"));
-  fs::remove_all(a), fs::remove_all(b), fs::remove_all(c);
 }
 
 TEST(Faults, ShowInTheRecordedData) {
-  const fs::path dir = tempDir("sensors_faults");
+  const ScratchDir dir("sensors_faults");
   const auto sc = scenario(
       "faults:\n"
       "  - radar_dropout: {start: 2.0, end: 3.0}\n"
       "  - encoder_dropout: {start: 1.0, end: 1.5, joints: [FL_knee]}\n"
       "  - imu_bias_step: {start: 4.0, accel: [0, 0, 0.5]}\n"
       "  - radar_clutter: {start: 5.0, end: 6.0, rate: 20}\n");
-  record(sc, dir, 7.0, standing());
-  const msg::Dataset ds = msg::readDataset(dir.string());
+  record(sc, dir.path(), 7.0, standing());
+  const msg::Dataset ds = msg::readDataset(dir.path().string());
   ASSERT_EQ(ds.meta.faults.size(), 4u);
   EXPECT_EQ(ds.meta.faults[0].type, "radar_dropout");
   double clutter_in = 0, clutter_out = 0;
@@ -259,11 +256,10 @@ TEST(Faults, ShowInTheRecordedData) {
     if (s.t >= 4.0) after.push_back(s.accel.z());
   }
   EXPECT_NEAR(stats(after).mean - stats(before).mean, 0.5, 0.01);
-  fs::remove_all(dir);
 }
 
 TEST(Faults, AnOccludingBusMakesMostPointsDynamic) {
-  const fs::path dir = tempDir("sensors_occlusion");
+  const ScratchDir dir("sensors_occlusion");
   // An open place (pillars far to the sides) so that what the radar sees in front is the bus alone.
   const auto sc = sim::parseScenario(
       "name: occlusion\nseed: 5\nduration: 12\nspeed: 0.85\nroute:\n  width: 2.0\n  segments:\n"
@@ -271,7 +267,7 @@ TEST(Faults, AnOccludingBusMakesMostPointsDynamic) {
       "  - pillar: {s: 9, offset: -6, radius: 0.3, height: 3}\n"
       "faults:\n  - radar_occlusion: {start: 2.0, end: 8.0, distance: 3.0}\n",
       "occlusion.yaml");
-  record(sc, dir, 8.0);
+  record(sc, dir.path(), 8.0);
   std::ifstream truth(dir / "radar_truth.csv");
   std::string line;
   std::getline(truth, line);
@@ -292,15 +288,14 @@ TEST(Faults, AnOccludingBusMakesMostPointsDynamic) {
   std::cout << "occlusion: " << majority << " scans with mostly dynamic points\n";
   EXPECT_EQ(before, 0);
   EXPECT_GE(majority, 15);  // at least 0.75 s of scans dominated by the bus
-  fs::remove_all(dir);
 }
 
 TEST(Slip, AnIcyPatchShowsAsFootVelocityDuringStance) {
-  const fs::path dir = tempDir("sensors_slip");
+  const ScratchDir dir("sensors_slip");
   const auto sc = scenario("faults:\n  - icy_ground: {from: 3.0, to: 6.0, friction: 0.15}\n", 9.0);
   sim::World world(sc, kRobot);
   sim::Simulation simulation(world);
-  const auto summary = simulation.run(12.0, dir.string());
+  const auto summary = simulation.run(12.0, dir.path().string());
   ASSERT_FALSE(summary.fall.has_value()) << summary.fall->reason;
   // feet.csv: per foot px py pz vx vy vz fx fy fz. Stance: normal force above 40 N.
   std::ifstream in(dir / "feet.csv");
@@ -324,7 +319,6 @@ TEST(Slip, AnIcyPatchShowsAsFootVelocityDuringStance) {
   ASSERT_GT(n_dry, 100);
   std::cout << "stance foot speed: " << ice / n_ice << " m/s on ice, " << dry / n_dry << " m/s on dry ground\n";
   EXPECT_GT(ice / n_ice, 3.0 * dry / n_dry);
-  fs::remove_all(dir);
 }
 
 }  // namespace

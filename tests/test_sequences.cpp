@@ -184,35 +184,34 @@ StanceFeet stanceFeet(const std::string& feet_csv, double x0, double x1) {
   return sum;
 }
 
-// Walks stress/<name> into a fresh folder, expecting the robot to reach the end on its feet; returns the folder.
-std::string walkStressToTheEnd(const std::string& name) {
-  const std::string dir = tempDir("stress_" + name);
-  const RunSummary s = walkStress(name, dir);
+// Walks stress/<name> into a fresh folder, expecting the robot to reach the end on its feet; returns the folder,
+// which goes when the caller is done with it.
+ScratchDir walkStressToTheEnd(const std::string& name) {
+  ScratchDir dir("stress_" + name);
+  const RunSummary s = walkStress(name, dir.path().string());
   EXPECT_FALSE(s.fall.has_value()) << s.fall->reason << " at t = " << s.fall->time << " s, s = " << s.fall->s << " m";
   EXPECT_TRUE(s.completed);
   return dir;
 }
 
 TEST(Stress, IceMakesTheStanceFeetSlideAndTheRobotKeepsWalking) {
-  const std::string dir = walkStressToTheEnd("ice");
-  const std::string feet = dir + "/feet.csv";
+  const ScratchDir dir = walkStressToTheEnd("ice");
+  const std::string feet = (dir / "feet.csv").string();
   const double flat_ice = stanceFeet(feet, 4.0, 10.0).speed, slope_ice = stanceFeet(feet, 15.0, 18.0).speed;
   const double dry = stanceFeet(feet, 19.0, 29.0).speed;
   std::printf("mean stance-foot speed: flat ice %.3f m/s, icy slope %.3f m/s, dry %.3f m/s\n", flat_ice, slope_ice,
               dry);
   EXPECT_GT(flat_ice, 2.0 * dry);
   EXPECT_GT(slope_ice, 4.0 * dry);
-  fs::remove_all(dir);
 }
 
 TEST(Stress, SoftGroundLetsTheStanceFeetSinkAndTheRobotKeepsWalking) {
-  const std::string dir = walkStressToTheEnd("soft");
+  const ScratchDir dir = walkStressToTheEnd("soft");
   // Both stretches are flat at height 0: the soft patch's first 4 m and the dry end.
-  const std::string feet = dir + "/feet.csv";
+  const std::string feet = (dir / "feet.csv").string();
   const double soft = stanceFeet(feet, 3.0, 7.0).height, dry = stanceFeet(feet, 20.5, 24.0).height;
   std::printf("mean stance-foot centre height: soft %.4f m, dry %.4f m\n", soft, dry);
   EXPECT_GT(dry - soft, 0.01);
-  fs::remove_all(dir);
 }
 
 }  // namespace

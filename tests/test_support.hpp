@@ -1,6 +1,6 @@
 #pragma once
-// Helpers the test files share: a file's bytes, a fresh scratch folder, running a command (the `coral`
-// binary among them) for its exit status and output, a scenario's head, an exception's message.
+// Helpers the test files share: a file's bytes, a scratch folder that removes itself, running a command (the
+// `coral` binary among them) for its exit status and output, a scenario's head, an exception's message.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <system_error>
+#include <utility>
 
 namespace coral::test {
 
@@ -38,14 +40,33 @@ std::string errorOf(F&& f) {
   return "";
 }
 
-// An empty folder of this process's own (coral_<name>_<pid> in the temp folder), emptied if it was left over.
-inline std::filesystem::path tempDir(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("coral_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+// An empty folder of this process's own (coral_<name>_<pid> in the temp folder), emptied if it was left over,
+// and removed with everything in it when the ScratchDir goes: a run of the suite must leave nothing behind
+// (the folders of every run piled up in the temp folder until the disk was full).
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& name)
+      : path_(std::filesystem::temp_directory_path() / ("coral_" + name + "_" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  // Moved, the folder goes with the new owner (a helper may hand its folder to the caller).
+  ScratchDir(ScratchDir&& other) noexcept : path_(std::exchange(other.path_, {})) {}
+  ScratchDir& operator=(ScratchDir&&) = delete;
+  // Never throws: a folder it cannot remove (a mount point still busy, say) is no test's failure.
+  ~ScratchDir() {
+    std::error_code ignored;
+    if (!path_.empty()) std::filesystem::remove_all(path_, ignored);
+  }
+
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::filesystem::path& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
 
 // The exit status of a shell command (-1 when it did not exit normally, e.g. killed by a signal).
 inline int exitStatus(const std::string& command) {

@@ -127,7 +127,8 @@ void fakeRun(const fs::path& folder, std::uint64_t seed, int code, double leg, d
 }
 
 TEST(SweepResults, FallsAndUnfinishedRunsAreNamedAndLeftOutOfTheMeans) {
-  const fs::path out = tempDir("test_sweep_falls");
+  const ScratchDir scratch("test_sweep_falls");
+  const fs::path& out = scratch.path();
   SweepRequest request;
   request.scenarios = {scenarioFile("stairs")};
   request.seeds = parseSeedSpec("1-5");
@@ -169,7 +170,8 @@ TEST(SweepResults, FallsAndUnfinishedRunsAreNamedAndLeftOutOfTheMeans) {
 // --resume keeps a task only when its folder holds a run that ended (exit 0 or 1, no INCOMPLETE) of the
 // same command line and scenario; any other task's folder is emptied for the rerun.
 TEST(SweepPlan, ResumeKeepsOnlyTasksThatEndedWithTheSameCommandLine) {
-  const fs::path out = tempDir("test_sweep_resume_plan");
+  const ScratchDir scratch("test_sweep_resume_plan");
+  const fs::path& out = scratch.path();
   SweepRequest request;
   request.scenarios = {scenarioFile("stairs")};
   request.seeds = parseSeedSpec("1-5");
@@ -222,7 +224,8 @@ TEST(Attribution, PointsSwitchExactlyTheMechanismsAsked) {
 // coral attribute end to end on a short run: one task per point, each with the profile and switches asked
 // for, the table method x point, and the table of the mechanisms' figures per point.
 TEST(Attribution, CoralAttributeRunsEachPointAndWritesTheTable) {
-  const fs::path out = tempDir("test_sweep_attribute") / "out";
+  const ScratchDir scratch("test_sweep_attribute");
+  const fs::path out = scratch / "out";
   const Result attribute =
       runCoral("attribute stairs --mechanisms radar_multipath,imu_errors --duration 2 --jobs 2 --out " + out.string());
   ASSERT_EQ(attribute.status, 0) << attribute.output;
@@ -254,7 +257,8 @@ TEST(Attribution, CoralAttributeRunsEachPointAndWritesTheTable) {
 
 // coral ablate --set: one task per value, the value a column of the tables; bad keys and seeds are bad input.
 TEST(SweepCommand, SetSweepsAKeyIntoAColumnAndBadInputExitsTwo) {
-  const fs::path out = tempDir("test_sweep_set") / "out";
+  const ScratchDir scratch("test_sweep_set");
+  const fs::path out = scratch / "out";
   const Result ablate =
       runCoral("ablate --scenarios stairs --set sensors.profile=ideal,realistic --duration 2 --jobs 2 --out " +
                out.string());
@@ -291,7 +295,7 @@ std::vector<pid_t> childrenOf(pid_t pid) {
 // metrics.csv of an uninterrupted sweep, byte for byte.
 TEST(SweepCommand, AnInterruptedSweepStopsItsTasksMarksThemAndResumes) {
   ASSERT_EQ(::prctl(PR_SET_CHILD_SUBREAPER, 1), 0);
-  const fs::path dir = tempDir("test_sweep_interrupted");
+  const ScratchDir dir("test_sweep_interrupted");
   const std::vector<std::string> args = {"ablate", "--scenarios", "stairs", "--seeds", "2", "--duration", "2",
                                          "--jobs", "1"};
   std::string line;
@@ -335,7 +339,6 @@ TEST(SweepCommand, AnInterruptedSweepStopsItsTasksMarksThemAndResumes) {
   EXPECT_EQ(slurp(out / "metrics.csv"), slurp(reference / "metrics.csv"));
   for (const fs::path& marker : {out / "INCOMPLETE", out / "runs/stairs-4/INCOMPLETE"})
     EXPECT_FALSE(fs::exists(marker)) << marker;
-  fs::remove_all(dir);
 }
 
 }  // namespace

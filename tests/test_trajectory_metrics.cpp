@@ -19,6 +19,7 @@
 #include "sim/simulation.hpp"
 #include "sim/world.hpp"
 #include "common/source_paths.hpp"
+#include "tests/test_support.hpp"
 
 namespace coral::eval {
 namespace {
@@ -321,8 +322,7 @@ TEST(TrajectoryMetrics, NoFiniteHeadlineIsUnscorable) {
 
 TEST(MetricsReport, EveryOutputNamesTheAlignmentAndTheJsonHasNullForMissingNumbers) {
   // A TUM round trip through msg::readTum, then every output.
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "coral_test_trajectory_metrics";
-  std::filesystem::create_directories(dir);
+  const test::ScratchDir dir("test_trajectory_metrics");
   const std::string path = (dir / "gt.tum").string();
   {
     std::ofstream out(path);
@@ -354,20 +354,16 @@ TEST(MetricsReport, EveryOutputNamesTheAlignmentAndTheJsonHasNullForMissingNumbe
   EXPECT_EQ(sparse.rte.lengths[0].translation_stats.count, 0u);
   EXPECT_EQ(sparse.rte.translation_stats.count, 2u);
   EXPECT_NE(metricsJson(sparse, options, files).find("null"), std::string::npos);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(TrajectoryMetrics, ScoresASimulatedGroundTruth) {
   // 6 s of the stairs scenario: the simulator's own 1-kHz ground_truth.tum, read back with msg::readTum.
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "coral_test_trajectory_metrics_sim";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const test::ScratchDir dir("test_trajectory_metrics_sim");
   const std::string root = coral::sourceDir().string();
   sim::World world(sim::loadScenario(root + "/scenarios/stairs.yaml"), coral::robotModelPath().string());
   sim::Simulation simulation(world);
-  const sim::RunSummary summary = simulation.run(6.0, dir.string());
+  const sim::RunSummary summary = simulation.run(6.0, dir.path().string());
   const Trajectory gt = msg::readTum((dir / "ground_truth.tum").string());
-  std::filesystem::remove_all(dir);
   ASSERT_GT(gt.size(), 5000u);
 
   // An estimate at the radar's 20 Hz that reads every distance 5 % long, in a world frame turned and moved.
@@ -403,9 +399,7 @@ TEST(TrajectoryMetrics, ScoresASimulatedGroundTruth) {
 // `coral eval` end to end: exit 0 and the three files on good input, exit 2 with a one-line error naming
 // the file and line on bad input, and no overwriting of an earlier result.
 TEST(CoralEval, ExitCodesAndOutputs) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "coral_test_coral_eval";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const test::ScratchDir dir("test_coral_eval");
   auto writeTum = [&](const std::string& name, const Trajectory& tr) {
     std::ofstream out(dir / name);
     out.precision(17);
@@ -460,7 +454,6 @@ TEST(CoralEval, ExitCodesAndOutputs) {
   EXPECT_NE(logText().find("cannot be scored: no relative error"), std::string::npos) << logText();
   EXPECT_EQ(logText().find("nan"), std::string::npos) << logText();
   EXPECT_FALSE(std::filesystem::exists(unscored));
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

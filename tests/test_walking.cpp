@@ -74,7 +74,7 @@ INSTANTIATE_TEST_SUITE_P(ShortScenarios, Walking,
                          });
 
 TEST(Determinism, SameScenarioAndSeedGiveBitIdenticalGroundTruth) {
-  const fs::path base = fs::temp_directory_path() / ("coral_determinism_" + std::to_string(::getpid()));
+  const ScratchDir base("determinism");
   for (const char* run : {"a", "b"}) {
     fs::create_directories(base / run);
     walk("stairs", 6.0, (base / run).string());
@@ -84,13 +84,11 @@ TEST(Determinism, SameScenarioAndSeedGiveBitIdenticalGroundTruth) {
     EXPECT_GT(a.size(), 1000u) << file;
     EXPECT_TRUE(a == b) << file << " differs between two runs of the same seed";
   }
-  fs::remove_all(base);
 }
 
 TEST(GroundTruth, TumRowsAreTimeOrderedUnitQuaternionsAtTheSimulationRate) {
-  const fs::path dir = fs::temp_directory_path() / ("coral_gt_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  walk("flat_loop", 2.0, dir.string());
+  const ScratchDir dir("gt");
+  walk("flat_loop", 2.0, dir.path().string());
   std::ifstream in(dir / "ground_truth.tum");
   std::string line;
   std::getline(in, line);
@@ -107,7 +105,6 @@ TEST(GroundTruth, TumRowsAreTimeOrderedUnitQuaternionsAtTheSimulationRate) {
     ++rows;
   }
   EXPECT_EQ(rows, 2000);
-  fs::remove_all(dir);
 }
 
 }  // namespace
