@@ -34,6 +34,8 @@ void addSweepOptions(CLI::App& cli, SweepArgs& args) {
                  "write the tables of the sweep in this folder from whatever has finished (other options ignored)");
   cli.add_flag("--include-failed", args.include_failed,
                "count runs that fell or failed in the means (they stay marked)");
+  cli.add_flag("--plots", args.plots,
+               "also draw each run's plots (coral run's plots/; off: `coral plot RUN` draws them later)");
 }
 
 std::string scenarioPath(const std::string& name) {
@@ -76,6 +78,7 @@ int runSweepCommand(experiments::SweepRequest request, const SweepArgs& args, co
   } else {
     request.seeds = experiments::parseSeedSpec(args.seeds);
     request.duration = args.duration;
+    request.plots = args.plots;
     request.coral = fs::canonical("/proc/self/exe").string();
     if (args.resume && args.out.empty()) throw std::invalid_argument("--resume needs the sweep's --out folder");
     out = args.out.empty() ? defaultOutput(name) : args.out;

@@ -23,6 +23,7 @@ struct SweepArgs {
   bool no_wait = false;
   std::string collect;
   bool include_failed = false;
+  bool plots = false;
 };
 
 void addSweepOptions(CLI::App& cli, SweepArgs& args);

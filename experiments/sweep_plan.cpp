@@ -50,6 +50,7 @@ std::vector<std::string> taskArgv(const SweepRequest& request, const fs::path& f
   if (!request.variants.empty()) argv.insert(argv.end(), {"--variants", joined(request.variants)});
   if (request.duration) argv.insert(argv.end(), {"--duration", std::to_string(*request.duration)});
   if (request.kind == "attribute") argv.push_back("--frontends");  // the mechanisms' figures per point
+  if (!request.plots) argv.push_back("--no-plots");
   // The folder holds the task's log before `coral run` starts: --force lets it write beside it.
   argv.insert(argv.end(), {"--out", folder.string(), "--quiet", "--force"});
   return argv;
@@ -70,6 +71,7 @@ json requestJson(const SweepRequest& r) {
           {"methods", r.methods},
           {"variants", r.variants},
           {"duration", r.duration ? json(*r.duration) : json(nullptr)},
+          {"plots", r.plots},
           {"coral", r.coral}};
 }
 
@@ -88,6 +90,7 @@ SweepRequest requestFromJson(const json& j) {
   r.methods = j.at("methods").get<std::vector<std::string>>();
   r.variants = j.at("variants").get<std::vector<std::string>>();
   if (!j.at("duration").is_null()) r.duration = j.at("duration").get<double>();
+  r.plots = j.value("plots", true);  // sweeps planned before the key existed ran with plots
   r.coral = j.at("coral").get<std::string>();
   return r;
 }

@@ -26,7 +26,10 @@ struct SweepRequest {
   std::vector<std::string> methods;                 // `coral run --methods`
   std::vector<std::string> variants;                // `coral run --variants` (may be empty)
   std::optional<double> duration;                   // overrides every scenario's time limit
-  std::string coral;                                // the `coral` program the tasks run
+  // Each run's plots (`coral run`'s plots/). Off by default: a sweep's product is its tables, gnuplot cost 15 %
+  // of a run's CPU (2.4 of 16.9 s on Narrow), and `coral plot RUN` draws them later from what the run kept.
+  bool plots = false;
+  std::string coral;  // the `coral` program the tasks run
 };
 
 struct SweepTask {

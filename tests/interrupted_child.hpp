@@ -120,7 +120,8 @@ inline std::vector<std::string> brokenFiles(const std::filesystem::path& root) {
     if (name.find(".part-") != std::string::npos) broken.push_back(where + ": a temporary file");
     if (ext == ".json") {
       try {
-        (void)nlohmann::json::parse(slurp(entry.path()));
+        const nlohmann::json whole = nlohmann::json::parse(slurp(entry.path()));  // throws when cut short
+        static_cast<void>(whole);
       } catch (const nlohmann::json::exception& e) {
         broken.push_back(where + ": " + e.what());
       }

@@ -7,11 +7,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "common/source_paths.hpp"
 #include "experiments/ablation.hpp"
@@ -199,6 +202,27 @@ TEST(SweepPlan, ResumeKeepsOnlyTasksThatEndedWithTheSameCommandLine) {
   fakeRun(out / first.tasks[0].folder, 1, 0, 1.0, 2.0, false);
   std::ofstream(out / first.tasks[0].folder / "scenario.yaml", std::ios::app) << "# edited\n";
   EXPECT_EQ(planSweep(request, out.string(), true).kept[0], 0);
+}
+
+// A sweep's runs skip their plots unless asked (its product is the tables); the choice is in sweep.json, so
+// --collect and --resume read it back, and a sweep.json written before the key existed meant plots.
+TEST(SweepPlan, RunsSkipTheirPlotsUnlessAsked) {
+  const ScratchDir scratch("test_sweep_plots");
+  SweepRequest request;
+  request.scenarios = {scenarioFile("stairs")};
+  request.methods = {"leg"};
+  request.coral = "coral";
+  auto argvOf = [&](const SweepRequest& r) { return planSweep(r, scratch.path().string()).tasks.at(0).argv; };
+  const std::vector<std::string> plain = argvOf(request);
+  EXPECT_NE(std::find(plain.begin(), plain.end(), "--no-plots"), plain.end());
+  request.plots = true;
+  const std::vector<std::string> plotted = argvOf(request);
+  EXPECT_EQ(std::find(plotted.begin(), plotted.end(), "--no-plots"), plotted.end());
+  nlohmann::json plan = nlohmann::json::parse(slurp(scratch / "sweep.json"));
+  EXPECT_TRUE(plan.at("request").at("plots").get<bool>());
+  plan.at("request").erase("plots");
+  std::ofstream(scratch / "sweep.json") << plan.dump();
+  EXPECT_TRUE(readSweepPlan(scratch.path().string()).request.plots);
 }
 
 TEST(Attribution, PointsSwitchExactlyTheMechanismsAsked) {
