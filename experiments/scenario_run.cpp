@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <mutex>
 
+#include "estimator/method_table.hpp"
 #include "estimator/odometry.hpp"
 #include "eval/metrics_report.hpp"
 #include "experiments/frontend_report.hpp"
@@ -264,15 +265,28 @@ std::optional<SeedRun> keptSeed(const fs::path& folder, const std::string& finge
   return readSeedRecord(folder, fingerprint);
 }
 
-// The seeds' tasks (experiments/seed_tasks); a seed kept from an earlier run (--resume) has none.
+// A variant's expected share of the estimation time, for handing out the longest first (so that no thread is
+// left alone with a long one at the end): a graph method's cost grows with its factors. On the 300-s Stair
+// run `coral`, with radar and legs, took 4.8 s, the one-sensor graph methods 1.8-2.8 s and the EKF 0.3 s.
+int expectedCost(const estimator::OdometryConfig& config) {
+  if (!estimator::findMethod(config.method).takes_dof) return 0;  // the filter
+  return int{config.use_radar} + int{config.use_leg};
+}
+
+// The seeds' tasks (experiments/seed_tasks); a seed kept from an earlier run (--resume) has none. Each
+// variant writes its own slot, so the order they run in changes no result.
 std::vector<SeedTasks> seedTasks(std::vector<SeedWork>& work, RunContext& context) {
+  std::vector<std::size_t> order(context.variants.size());
+  for (std::size_t v = 0; v < order.size(); ++v) order[v] = v;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return expectedCost(context.variants[a]) > expectedCost(context.variants[b]);
+  });
   std::vector<SeedTasks> tasks;
   for (SeedWork& w : work) {
     if (w.kept) continue;
     SeedTasks& t = tasks.emplace_back();
     t.simulate = [&w, &context] { simulateSeed(w, context); };
-    for (std::size_t v = 0; v < context.variants.size(); ++v)
-      t.variants.push_back([&w, &context, v] { scoreVariant(w, v, context); });
+    for (const std::size_t v : order) t.variants.push_back([&w, &context, v] { scoreVariant(w, v, context); });
     t.finish = [&w, &context] { finishSeed(w, context); };
   }
   return tasks;
