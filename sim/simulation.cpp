@@ -24,6 +24,27 @@ bool endsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// A terrain walked, but not as the robot is rated to walk it: the user hears it, not only summary.json.
+std::vector<std::string> gaitWarnings(const RunSummary& s, double clean_shank_share) {
+  std::vector<std::string> out;
+  char text[240];
+  const double shank_share = s.steps > 0 ? static_cast<double>(s.shank_contact_steps) / s.steps : 0.0;
+  if (shank_share > clean_shank_share) {
+    std::snprintf(text, sizeof(text),
+                  "a shank touched the terrain in %.2f %% of the steps (over the %.1f %% of a clean walk): the "
+                  "terrain is beyond what the gait walks cleanly (README: Terrain the robot walks)",
+                  100.0 * shank_share, 100.0 * clean_shank_share);
+    out.emplace_back(text);
+  }
+  if (s.unclear_footholds > 0) {
+    std::snprintf(text, sizeof(text),
+                  "%ld touchdowns found no foothold clear of the step edges: treads too short for the gait's margins",
+                  s.unclear_footholds);
+    out.emplace_back(text);
+  }
+  return out;
+}
+
 }  // namespace
 
 const char* toString(FallCause cause) {
@@ -212,6 +233,7 @@ RunSummary Simulation::run(double duration, const std::string& out_dir,
   summary.end_distance = (previous - end).head<2>().norm();
   summary.warnings = mujoco_warnings.warnings();
   for (std::string& w : world_.faults().notHappened(summary.duration)) summary.warnings.push_back(std::move(w));
+  for (std::string& w : gaitWarnings(summary, options_.clean_shank_share)) summary.warnings.push_back(std::move(w));
   if (walking_time > 0.0) {
     summary.speed_rmse = std::sqrt(speed_sq / walking_time);
     summary.heading_rmse = std::sqrt(heading_sq / walking_time);

@@ -71,7 +71,8 @@ struct RunSummary {
   long unclear_footholds = 0;     // touchdowns whose tread had no spot clear of its edges (gait controller)
   // MuJoCo's warnings, each with the simulated time ("t = 1.234 s: MuJoCo: ..."), then what the run could
   // not do as the scenario asked, e.g. a fault window that began after the run had ended (the route was
-  // done or --duration cut it short): listed in the metadata, yet it never happened.
+  // done or --duration cut it short): listed in the metadata, yet it never happened; then a terrain walked
+  // but not cleanly (shank contacts over clean_shank_share, footholds that found no clear spot).
   std::vector<std::string> warnings;
 };
 
@@ -87,6 +88,10 @@ struct SimulationOptions {
   RouteFollowerOptions follower;
   FallCheckOptions fall;
   double extra_time = 1.0;  // s to keep simulating after the route is done (the robot stands)
+  // Share of the physics steps with a shank touching anything above which the run warns that it walked the
+  // terrain, but not cleanly: issue 13's target for every terrain the robot is rated for. Beyond it the
+  // legs carry load on more than their feet, which the leg odometry's contact model does not have.
+  double clean_shank_share = 0.001;
 };
 
 class Simulation {

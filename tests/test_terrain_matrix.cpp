@@ -6,6 +6,7 @@
 //     build/tests/test_terrain_matrix --gtest_also_run_disabled_tests | grep '^| '
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -157,10 +158,35 @@ TEST(TerrainMatrixFootholds, TreadsTooShortForTheMarginsAreCountedInTheSummary) 
     World world(scenario, coral::robotModelPath().string());
     Simulation simulation(world);
     const RunSummary s = simulation.run(scenario.duration);
-    if (run < 0.23)
+    const bool warned = std::any_of(s.warnings.begin(), s.warnings.end(), [](const std::string& w) {
+      return w.find("found no foothold clear of the step edges") != std::string::npos;
+    });
+    if (run < 0.23) {
       EXPECT_GT(s.unclear_footholds, 0) << "run " << run;
-    else
+      EXPECT_TRUE(warned) << "run " << run;
+    } else {
       EXPECT_EQ(s.unclear_footholds, 0) << "run " << run;
+      EXPECT_FALSE(warned) << "run " << run;
+    }
+  }
+}
+
+// A terrain walked with shank contacts over a clean walk's share is a warning in the run's summary (which
+// `coral run` and `coral sim` print, --quiet or not), never only a count in summary.json.
+TEST(TerrainMatrixWarnings, ShankContactsBeyondACleanWalkAreAWarning) {
+  auto shankWarning = [](const RunSummary& s) {
+    return std::any_of(s.warnings.begin(), s.warnings.end(), [](const std::string& w) {
+      return w.find("a shank touched the terrain") != std::string::npos;
+    });
+  };
+  for (const Cell& cell : {stairCell("clean", "up", 0.10, 0.25), stairCell("steep", "up", 0.20, 0.25)}) {
+    const Scenario scenario = scenarioOf(cell);
+    World world(scenario, coral::robotModelPath().string());
+    Simulation simulation(world);
+    const RunSummary s = simulation.run(scenario.duration);
+    const bool over = static_cast<double>(s.shank_contact_steps) / s.steps > kMaxShankShare;
+    EXPECT_EQ(over, std::string(cell.name) == "steep") << cell.name << ": " << s.shank_contact_steps << " steps";
+    EXPECT_EQ(shankWarning(s), over) << cell.name;
   }
 }
 
