@@ -81,7 +81,7 @@ std::optional<EgoVelocity> RadarEgoVelocity::leastSquares(const std::vector<Poin
   EgoVelocity e;
   e.velocity = hth->ldlt().solve(htd);
   double sum_sq = 0.0;
-  for (const int k : use) sum_sq += std::pow(points[k].doppler + points[k].u.dot(e.velocity), 2);
+  for (const int k : use) sum_sq += std::pow(points[k].residual(e.velocity), 2);
   const int n = static_cast<int>(use.size());
   e.covariance = std::max(sum_sq / (n - 3), quantisationVariance()) * hth->inverse();
   for (const int i : use) e.inliers.push_back(points[i].index);
@@ -168,26 +168,28 @@ EgoVelocityResult RadarEgoVelocity::estimate(const msg::RadarScan& scan) {
 std::vector<int> RadarEgoVelocity::inliersOf(const std::vector<Point>& points, const Eigen::Vector3d& v) const {
   std::vector<int> inliers;
   for (int k = 0; k < static_cast<int>(points.size()) && v.allFinite(); ++k)
-    if (std::abs(points[k].doppler + points[k].u.dot(v)) < options_.inlier_threshold) inliers.push_back(k);
+    if (std::abs(points[k].residual(v)) < options_.inlier_threshold) inliers.push_back(k);
   return inliers;
 }
 
-// Refit the 3-D model on the set and recount its inliers over all points, until the set stops growing.
-std::vector<int> RadarEgoVelocity::grownConsensus(const std::vector<Point>& points, std::vector<int> set) const {
-  for (int round = 0; round < kLocalOptimisationRounds; ++round) {
-    std::string ignored;
-    const auto fit = leastSquares(points, set, ignored);
-    if (!fit) break;
-    std::vector<int> inliers = inliersOf(points, fit->velocity);
+// Refit the 3-D model on the set and recount its inliers over all points, until the set stops growing; the
+// last fit is the one on the set returned.
+RadarEgoVelocity::Consensus RadarEgoVelocity::grownConsensus(const std::vector<Point>& points,
+                                                             std::vector<int> set) const {
+  Consensus c;
+  for (int round = 0;; ++round) {
+    c.fit = leastSquares(points, set, c.reason);
+    if (!c.fit || round == kLocalOptimisationRounds) break;
+    std::vector<int> inliers = inliersOf(points, c.fit->velocity);
     if (inliers.size() <= set.size()) break;
     set = std::move(inliers);
   }
-  return set;
+  c.set = std::move(set);
+  return c;
 }
 
 EgoVelocityResult RadarEgoVelocity::single(const std::vector<Point>& points) {
   const std::size_t n = points.size();
-  auto residual = [&](const Eigen::Vector3d& v, int k) { return points[k].doppler + points[k].u.dot(v); };
   Eigen::Vector3d best_v = Eigen::Vector3d::Constant(NAN);
   double best_cost = INFINITY;
   for (int it = 0; it < iterations(3); ++it) {
@@ -198,14 +200,15 @@ EgoVelocityResult RadarEgoVelocity::single(const std::vector<Point>& points) {
     if (std::abs(h.determinant()) < 1e-6) continue;  // degenerate minimal set
     const Eigen::Vector3d v = h.inverse() * Eigen::Vector3d(points[a].doppler, points[b].doppler, points[c].doppler);
     double cost = 0.0;
-    for (int k = 0; k < static_cast<int>(n); ++k) cost += msacCost(residual(v, k), options_.inlier_threshold);
+    for (const Point& q : points) cost += msacCost(q.residual(v), options_.inlier_threshold);
     if (cost < best_cost) best_v = v, best_cost = cost;
   }
   // Local optimisation (Chum et al. 2003, LO-RANSAC): a minimal set's model is noisy, more so when the
   // static points span a narrow azimuth.
-  const std::vector<int> best = grownConsensus(points, inliersOf(points, best_v));
+  Consensus best = grownConsensus(points, inliersOf(points, best_v));
   EgoVelocityResult result;
-  result.estimate = accepted(leastSquares(points, best, result.reason), best.size(), points.size(), result.reason);
+  result.reason = std::move(best.reason);
+  result.estimate = accepted(std::move(best.fit), best.set.size(), points.size(), result.reason);
   return result;
 }
 
@@ -263,7 +266,6 @@ EgoVelocityResult RadarEgoVelocity::decoupled(const std::vector<Point>& points) 
   }
 
   // 2. z with (v_x, v_y) held: every inlier proposes v_z; keep the proposal most points agree with.
-  auto residual = [&](const Eigen::Vector3d& v, int j) { return points[j].doppler + points[j].u.dot(v); };
   Eigen::Vector3d kept_v = Eigen::Vector3d::Constant(NAN);
   double kept_cost = INFINITY;
   for (const int k : best) {
@@ -272,12 +274,13 @@ EgoVelocityResult RadarEgoVelocity::decoupled(const std::vector<Point>& points) 
     const double vz = -(q.doppler * q.p.norm() + q.p.x() * vxy.x() + q.p.y() * vxy.y()) / q.p.z();
     const Eigen::Vector3d v(vxy.x(), vxy.y(), vz);
     double cost = 0.0;
-    for (const int j : best) cost += msacCost(residual(v, j), options_.elevation_inlier_threshold);
+    for (const int j : best) cost += msacCost(points[j].residual(v), options_.elevation_inlier_threshold);
     if (cost < kept_cost) kept_v = v, kept_cost = cost;
   }
   std::vector<int> kept;
   for (const int j : best)
-    if (kept_v.allFinite() && std::abs(residual(kept_v, j)) < options_.elevation_inlier_threshold) kept.push_back(j);
+    if (kept_v.allFinite() && std::abs(points[j].residual(kept_v)) < options_.elevation_inlier_threshold)
+      kept.push_back(j);
   // 3. Least squares of the 3-D model on what remains.
   std::optional<EgoVelocity> fit = leastSquares(points, kept, result.reason);
   // The xy stage's model leaves v_z out, so a point at elevation e carries tan(e) v_z there. When the radar
@@ -291,8 +294,7 @@ EgoVelocityResult RadarEgoVelocity::decoupled(const std::vector<Point>& points) 
   // estimate stays the paper's.
   Eigen::Vector3d model_error = Eigen::Vector3d::Zero();
   if (fit) {
-    std::string ignored;
-    if (const auto full = leastSquares(points, grownConsensus(points, inliersOf(points, fit->velocity)), ignored))
+    if (const auto full = grownConsensus(points, inliersOf(points, fit->velocity)).fit)
       model_error = full->velocity - fit->velocity;
   }
   result.estimate = accepted(std::move(fit), best.size(), points.size(), result.reason);

@@ -114,6 +114,14 @@ class RadarEgoVelocity {
     Eigen::Vector3d p;  // position
     double doppler;
     int index;
+    // The Doppler residual of the model d = -u . v at v.
+    double residual(const Eigen::Vector3d& v) const { return doppler + u.dot(v); }
+  };
+  // A local optimisation's result: its set and the 3-D fit on it (none, with the reason, when that fails).
+  struct Consensus {
+    std::vector<int> set;
+    std::optional<EgoVelocity> fit;
+    std::string reason;
   };
   int iterations(int sample_size) const;
   std::size_t draw(std::size_t n);
@@ -125,7 +133,7 @@ class RadarEgoVelocity {
   std::optional<EgoVelocity> accepted(std::optional<EgoVelocity> fit, std::size_t consensus, std::size_t points,
                                       std::string& reason) const;
   std::vector<int> inliersOf(const std::vector<Point>& points, const Eigen::Vector3d& v) const;
-  std::vector<int> grownConsensus(const std::vector<Point>& points, std::vector<int> set) const;
+  Consensus grownConsensus(const std::vector<Point>& points, std::vector<int> set) const;
   std::vector<Point> gate(const msg::RadarScan& scan) const;
   bool standstill(const std::vector<Point>& points) const;
   EgoVelocityResult still(const std::vector<Point>& points) const;
