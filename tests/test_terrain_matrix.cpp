@@ -135,6 +135,12 @@ TEST_P(TerrainPieces, WalksThePieceWithoutFallOrShankContact) {
   walkAndCheck(scenario, std::string("terrain/") + GetParam());
 }
 
+// Whether one of the run's warnings says `text`.
+bool hasWarning(const RunSummary& s, const std::string& text) {
+  return std::any_of(s.warnings.begin(), s.warnings.end(),
+                     [&](const std::string& w) { return w.find(text) != std::string::npos; });
+}
+
 // The flight's treads made `run` long after parsing: a file cannot ask for a tread shorter than
 // sim/terrain_limits.hpp allows, but the controller's own safeguard must still work below that.
 Scenario withTreads(Scenario scenario, double run) {
@@ -158,9 +164,7 @@ TEST(TerrainMatrixFootholds, TreadsTooShortForTheMarginsAreCountedInTheSummary) 
     World world(scenario, coral::robotModelPath().string());
     Simulation simulation(world);
     const RunSummary s = simulation.run(scenario.duration);
-    const bool warned = std::any_of(s.warnings.begin(), s.warnings.end(), [](const std::string& w) {
-      return w.find("found no foothold clear of the step edges") != std::string::npos;
-    });
+    const bool warned = hasWarning(s, "found no foothold clear of the step edges");
     if (run < 0.23) {
       EXPECT_GT(s.unclear_footholds, 0) << "run " << run;
       EXPECT_TRUE(warned) << "run " << run;
@@ -174,11 +178,6 @@ TEST(TerrainMatrixFootholds, TreadsTooShortForTheMarginsAreCountedInTheSummary) 
 // A terrain walked with shank contacts over a clean walk's share is a warning in the run's summary (which
 // `coral run` and `coral sim` print, --quiet or not), never only a count in summary.json.
 TEST(TerrainMatrixWarnings, ShankContactsBeyondACleanWalkAreAWarning) {
-  auto shankWarning = [](const RunSummary& s) {
-    return std::any_of(s.warnings.begin(), s.warnings.end(), [](const std::string& w) {
-      return w.find("a shank touched the terrain") != std::string::npos;
-    });
-  };
   for (const Cell& cell : {stairCell("clean", "up", 0.10, 0.25), stairCell("steep", "up", 0.20, 0.25)}) {
     const Scenario scenario = scenarioOf(cell);
     World world(scenario, coral::robotModelPath().string());
@@ -186,7 +185,7 @@ TEST(TerrainMatrixWarnings, ShankContactsBeyondACleanWalkAreAWarning) {
     const RunSummary s = simulation.run(scenario.duration);
     const bool over = static_cast<double>(s.shank_contact_steps) / s.steps > kMaxShankShare;
     EXPECT_EQ(over, std::string(cell.name) == "steep") << cell.name << ": " << s.shank_contact_steps << " steps";
-    EXPECT_EQ(shankWarning(s), over) << cell.name;
+    EXPECT_EQ(hasWarning(s, "a shank touched the terrain"), over) << cell.name;
   }
 }
 
