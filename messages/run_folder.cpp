@@ -150,12 +150,21 @@ RadarTruthWriter::RadarTruthWriter(const std::string& directory)
     : file_(runFilePath(directory, run_file::kRadarTruth), joined(radarTruthColumns()), kRadarTruthBuffer) {}
 
 void RadarTruthWriter::write(std::uint64_t scan, double t, const RadarTruthScan& truth) {
+  // Every row of a scan starts with its scan and t and ends with the radar's velocity: formatted once.
+  prefix_.clear();
+  appendNumber(prefix_, scan);
+  prefix_ += ',';
+  appendNumber(prefix_, t);
+  prefix_ += ',';
+  suffix_.clear();
+  for (const double v : {truth.v_R.x(), truth.v_R.y(), truth.v_R.z()}) {
+    suffix_ += ',';
+    appendNumber(suffix_, v);
+  }
+  suffix_ += '\n';
   row_.clear();
   for (const RadarTruthPoint& p : truth.points) {
-    appendNumber(row_, scan);
-    row_ += ',';
-    appendNumber(row_, t);
-    row_ += ',';
+    row_ += prefix_;
     row_ += toString(p.source);
     row_ += p.elevation_outlier ? ",1" : ",0";
     for (const double v : {p.range, p.azimuth, p.elevation, p.radial_velocity}) {
@@ -164,11 +173,7 @@ void RadarTruthWriter::write(std::uint64_t scan, double t, const RadarTruthScan&
     }
     row_ += ',';
     row_ += std::to_string(p.actor);
-    for (const double v : {truth.v_R.x(), truth.v_R.y(), truth.v_R.z()}) {
-      row_ += ',';
-      appendNumber(row_, v);
-    }
-    row_ += '\n';
+    row_ += suffix_;
   }
   file_.text(row_);
 }

@@ -159,7 +159,8 @@ class RadarTruthWriter {
 
  private:
   RunFileWriter file_;
-  std::string row_;  // one scan's rows, reused
+  std::string row_;             // one scan's rows, reused
+  std::string prefix_, suffix_;  // what each of its rows starts and ends with
 };
 
 // Reads radar_truth.csv against the dataset's scans: every scan gets exactly as many rows as it has points.

@@ -89,6 +89,7 @@ Radar::Radar(const mjModel* m, const sim::Actors& actors, RadarOptions options, 
   rows_ = std::max(1, static_cast<int>(std::ceil(2.0 * o.elevation_fov / o.ray_elevation_step - 1e-9)));
   col_step_ = 2.0 * o.azimuth_fov / cols_;
   row_step_ = 2.0 * o.elevation_fov / rows_;
+  taper_ = -o.antenna_edge_loss_db * 0.1 * std::log(10.0);
 
   buildGeomTables(actors);
   buildMeshPlanes();
@@ -97,7 +98,6 @@ Radar::Radar(const mjModel* m, const sim::Actors& actors, RadarOptions options, 
   rays_.resize(static_cast<std::size_t>(rows_) * cols_);
   for (auto* v : {&col_az_, &col_cos_, &col_sin_, &col_gain_}) v->resize(cols_);
   ray_el_.resize(static_cast<std::size_t>(rows_) * cols_);
-  ray_gain_.resize(ray_el_.size());
   buildSignalLevels();
 }
 

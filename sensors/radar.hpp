@@ -262,6 +262,8 @@ class Radar {
   // Exponents of the signal model in use (RadarOptions' own, or the radar equation's of a surface patch
   // when signal_levels is on).
   double range_exponent_ = 4.0, incidence_exponent_ = 2.0;
+  // The antenna's gain is exp(taper_ ((az / azimuth_fov)^2 + (el / elevation_fov)^2)) (RadarOptions).
+  double taper_ = 0.0;
 
   bool dropout_ = false;
   double clutter_multiplier_ = 1.0;
@@ -278,7 +280,7 @@ class Radar {
   std::vector<Return> hits_, returns_;
   std::vector<CellKey> keys_;
   std::vector<double> col_az_, col_cos_, col_sin_, col_gain_;  // per ray column
-  std::vector<double> ray_el_, ray_gain_;                      // per ray
+  std::vector<double> ray_el_;                                 // per ray
   std::vector<std::size_t> detected_;
   std::vector<double> rd_map_;  // range-Doppler power map, doppler-major
   std::vector<Point> points_;

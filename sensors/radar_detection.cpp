@@ -52,7 +52,8 @@ void Radar::collectReturns(const mjData* d, const Eigen::Vector3d& p_WR, const E
       r.normal_W = normal(d, ray.geom, p_W, ray.dir_W);
       const double cos_inc = std::max(1e-6, std::abs(r.normal_W.dot(ray.dir_W)));
       r.radial_velocity = (targetVelocity(d, ray.geom, p_W, t) - v_W).dot(ray.dir_W);
-      r.mean_power = meanPower(ray.geom, r.range, cos_inc, ray_gain_[i]);
+      const double e = r.elevation / o.elevation_fov;
+      r.mean_power = meanPower(ray.geom, r.range, cos_inc, col_gain_[col] * std::exp(taper_ * e * e));
       r.range_bin = std::lround(r.range / o.range_resolution);
       r.doppler_bin = wrapBin(std::lround(r.radial_velocity / o.velocity_resolution), o.doppler_bins);
       r.azimuth_cell = std::lround(col_sin_[col] * half_channels);

@@ -54,7 +54,6 @@ void Radar::addGroundImages(const mjData* d, const Eigen::Isometry3d& T_WR, cons
   if (!(p.z() - floor_z > 0.0)) return;
   const double min_power = std::pow(10.0, 0.1 * o.multipath_min_snr_db);
   const double lambda = o.link_budget.wavelength();
-  const double taper = -o.antenna_edge_loss_db * 0.1 * std::log(10.0);
   const double half_channels = 0.5 * o.azimuth_channels;
   for (int k = 0; k < ray_hits_; ++k) {
     const Return direct = hits_[static_cast<std::size_t>(k)];
@@ -73,7 +72,7 @@ void Radar::addGroundImages(const mjData* d, const Eigen::Isometry3d& T_WR, cons
     const double grazing = std::asin(std::clamp(-u_in.z(), -1.0, 1.0));
     const double a = az / o.azimuth_fov, e = el / o.elevation_fov;
     const double cos_inc = std::max(1e-6, std::abs(direct.normal_W.dot(u_out)));
-    const double unreflected = meanPower(direct.geom, length, cos_inc, std::exp(taper * (a * a + e * e)));
+    const double unreflected = meanPower(direct.geom, length, cos_inc, std::exp(taper_ * (a * a + e * e)));
     if (!(unreflected >= min_power)) continue;  // |Gamma| <= 1: cannot reach it
     const double power = unreflected * twoWayReflection(o.ground, grazing, lambda);
     if (!(power >= min_power)) continue;

@@ -179,15 +179,14 @@ Eigen::Vector3d Radar::normal(const mjData* d, int g, const Eigen::Vector3d& p_W
 void Radar::makeRays(const Eigen::Matrix3d& R_WR) {
   const RadarOptions& o = options_;
   // Azimuth jitter per column (the columns move within their cells every frame); antenna taper is
-  // separable (column factor times elevation factor).
-  const double taper = -o.antenna_edge_loss_db * 0.1 * std::log(10.0);
+  // separable (column factor here, elevation factor for the rays that hit, in collectReturns).
   for (int c = 0; c < cols_; ++c) {
     const double j = o.ray_jitter ? rng_jitter_.uniform() : 0.5;
     col_az_[c] = -o.azimuth_fov + (c + j) * col_step_;
     col_cos_[c] = std::cos(col_az_[c]);
     col_sin_[c] = std::sin(col_az_[c]);
     const double a = col_az_[c] / o.azimuth_fov;
-    col_gain_[c] = std::exp(taper * a * a);
+    col_gain_[c] = std::exp(taper_ * a * a);
   }
   // Elevation per ray (so that a floor is sampled at many ranges in one frame), within its row's cell.
   for (int r = 0; r < rows_; ++r) {
@@ -195,9 +194,7 @@ void Radar::makeRays(const Eigen::Matrix3d& R_WR) {
       const std::size_t i = static_cast<std::size_t>(r) * cols_ + c;
       const double j = o.ray_jitter ? rng_jitter_.uniform() : 0.5;
       const double el = -o.elevation_fov + (r + j) * row_step_;
-      const double e = el / o.elevation_fov;
       ray_el_[i] = el;
-      ray_gain_[i] = col_gain_[c] * std::exp(taper * e * e);
       const double ce = std::cos(el), se = std::sin(el);
       RadarRay& ray = rays_[i];
       ray.dir_R = Eigen::Vector3d(ce * col_cos_[c], ce * col_sin_[c], se);
