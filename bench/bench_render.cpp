@@ -2,7 +2,7 @@
 // the rasteriser held to the calling thread by LP_NUM_THREADS=0) and reading it back, at 640x480 and
 // 1280x720 (ffmpeg's encoding runs in its own process, beside it). The run is 3 s of the actors scenario
 // simulated at start-up; `long_paths` adds five 150-m estimates reached before the clip (what the last
-// frames of a 300-s sequence draw: about 3000 path segments each). Times are CPU time of the process (the
+// frames of a 300-s sequence draw: paths of about 3000 vertices each). Times are CPU time of the process (the
 // machine is shared), so the fps counter is frames per CPU second.
 // Run: build/bench/bench_render --benchmark_min_time=2   (a few seconds per row: frames take 30-200 ms)
 #include <benchmark/benchmark.h>
@@ -71,7 +71,7 @@ void renderFrames(benchmark::State& state) {
   options.height = static_cast<int>(state.range(1));
   options.shadows = state.range(2) != 0;
   options.multisamples = static_cast<int>(state.range(3));
-  options.shadow_size = static_cast<int>(state.range(4));
+  if (state.range(4) == 0) options.follow_shadow_radius = 0.0;  // the world's 4096-px map, not the camera's
   if (state.range(5) != 0) options.min_reflectance = 0.0f;  // the ground mirrored, as MuJoCo does
   const bool long_paths = state.range(6) != 0;
   options.cull_unseen = state.range(7) != 0;
@@ -104,21 +104,22 @@ void readBack(benchmark::State& state) {
 
 }  // namespace
 
-// width, height, shadows, multisamples, shadow map size (0: the world's 4096), the ground mirrored (1) or
-// not (0: the default, RenderOptions::min_reflectance), long paths, unseen geoms culled (1: the default).
+// width, height, shadows, multisamples, the follow camera's shadow map (1: the default, 2048 px over 25 m
+// around its focus; 0: the world's 4096 px over the whole world), the ground mirrored (1) or not (0: the
+// default, RenderOptions::min_reflectance), long paths, unseen geoms culled (1: the default).
 BENCHMARK(renderFrames)
-    ->ArgNames({"w", "h", "shadows", "msaa", "shadowsize", "reflect", "long", "cull"})
+    ->ArgNames({"w", "h", "shadows", "msaa", "camshadow", "reflect", "long", "cull"})
+    ->Args({640, 480, 1, 0, 1, 0, 0, 1})
     ->Args({640, 480, 1, 0, 0, 0, 0, 1})
-    ->Args({640, 480, 1, 0, 0, 0, 0, 0})
-    ->Args({640, 480, 1, 0, 0, 1, 0, 1})
+    ->Args({640, 480, 1, 0, 1, 0, 0, 0})
+    ->Args({640, 480, 1, 0, 1, 1, 0, 1})
+    ->Args({640, 480, 1, 0, 1, 0, 1, 1})
     ->Args({640, 480, 1, 0, 0, 0, 1, 1})
-    ->Args({640, 480, 1, 0, 0, 0, 1, 0})
-    ->Args({640, 480, 1, 0, 0, 1, 1, 1})
-    ->Args({640, 480, 0, 0, 0, 0, 0, 1})
-    ->Args({640, 480, 1, 0, 2048, 0, 0, 1})
-    ->Args({640, 480, 1, 0, 1024, 0, 0, 1})
-    ->Args({1280, 720, 1, 0, 0, 0, 0, 1})
-    ->Args({640, 480, 1, 2, 0, 0, 0, 1})
+    ->Args({640, 480, 1, 0, 1, 0, 1, 0})
+    ->Args({640, 480, 1, 0, 1, 1, 1, 1})
+    ->Args({640, 480, 0, 0, 1, 0, 0, 1})
+    ->Args({1280, 720, 1, 0, 1, 0, 0, 1})
+    ->Args({640, 480, 1, 2, 1, 0, 0, 1})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime();
 BENCHMARK(readBack)->Args({640, 480})->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();

@@ -15,6 +15,7 @@
 #include "messages/run_folder.hpp"
 #include "render/method_style.hpp"
 #include "render/offscreen_context.hpp"
+#include "render/path_strips.hpp"
 #include "render/trajectory_alignment.hpp"
 #include "render/view_culling.hpp"
 #include "sim/geom_groups.hpp"
@@ -101,6 +102,8 @@ DrawnPath makePath(std::string label, Colour colour, const std::vector<msg::Pose
 // decorations are given 0.75 of their colour so that they come out as the legend's swatches show them.
 constexpr float kLitGain = 0.75f;
 
+constexpr int kCameraShadowSize = 2048;  // px, the follow camera's shadow map (RenderOptions::shadow_size)
+
 mjvGeom* addGeom(mjvScene& scene) { return scene.ngeom < scene.maxgeom ? scene.geoms + scene.ngeom++ : nullptr; }
 
 void addSphere(mjvScene& scene, int type, const Eigen::Vector3d& p, double radius, const Colour& c) {
@@ -113,14 +116,8 @@ void addSphere(mjvScene& scene, int type, const Eigen::Vector3d& p, double radiu
   g->category = mjCAT_DECOR;
 }
 
-void addLine(mjvScene& scene, const Eigen::Vector3d& a, const Eigen::Vector3d& b, float width, const Colour& c) {
-  mjvGeom* g = addGeom(scene);
-  if (!g) return;
-  const float rgba[4] = {kLitGain * c.r, kLitGain * c.g, kLitGain * c.b, 1.0f};
-  mjv_initGeom(g, mjGEOM_LINE, nullptr, nullptr, nullptr, rgba);
-  mjv_makeConnector(g, mjGEOM_LINE, width, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
-  g->category = mjCAT_DECOR;
-  g->specular = 0.0f;  // lit like the legend's swatch, not washed out by highlights
+void addVertex(std::vector<float>& xyz, const Eigen::Vector3d& p) {
+  xyz.insert(xyz.end(), {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())});
 }
 
 // The reflectance of the surface MuJoCo would mirror the scene in: its first opaque plane or box with any.
@@ -177,10 +174,12 @@ struct RunRenderer::Impl {
   std::vector<std::array<double, msg::kJoints>> joints;  // encoder angles, each holding its last valid value
   std::vector<int> actor_mocap;                          // per actors.csv body: its mocap index, or -1
   std::vector<DrawnPath> paths;                          // [0] the ground truth, then the estimates
+  std::vector<PathStrip> strips;                         // per path, its vertices up to the frame's time
   std::vector<std::vector<RadarPointView>> radar;
   Eigen::Isometry3d T_BR = Eigen::Isometry3d::Identity();
   Eigen::Vector3d overview_lookat = Eigen::Vector3d::Zero();
   double overview_distance = 10.0;
+  bool camera_shadow = false;  // the shadow map follows the camera's focus (RenderOptions::follow_shadow_radius)
 
   explicit Impl(const RunRecording& r) : run(r) {}
   ~Impl() {
@@ -193,6 +192,7 @@ struct RunRenderer::Impl {
   void pose(double t);
   void place(double t, const RenderOptions& o);
   void decorate(double t, const RenderOptions& o);
+  void centreShadows();
 };
 
 RunRenderer::RunRenderer(const RunRecording& run, const std::string& robot_mjcf, RenderOptions options)
@@ -248,6 +248,13 @@ RunRenderer::RunRenderer(const RunRecording& run, const std::string& robot_mjcf,
   if (options_.slices > 0) s.model->vis.quality.numslices = options_.slices;
   if (options_.stacks > 0) s.model->vis.quality.numstacks = options_.stacks;
   if (options_.box_quads > 0) s.model->vis.quality.numquads = options_.box_quads;
+  // The follow camera's shadow map (RenderOptions::follow_shadow_radius): MuJoCo's spans stat.extent times
+  // vis.map.shadowclip either side of the sun's axis, which render() moves onto the camera's focus.
+  s.camera_shadow = options_.camera == CameraView::Follow && options_.follow_shadow_radius > 0.0;
+  if (s.camera_shadow) {
+    s.model->vis.map.shadowclip = static_cast<float>(options_.follow_shadow_radius / s.model->stat.extent);
+    s.model->vis.quality.shadowsize = kCameraShadowSize;
+  }
   if (options_.shadow_size > 0) s.model->vis.quality.shadowsize = options_.shadow_size;
   s.context = std::make_unique<OffscreenContext>(s.model, options_.width, options_.height);
   mjv_defaultScene(&s.scene);
@@ -331,14 +338,30 @@ void RunRenderer::Impl::place(double t, const RenderOptions& o) {
   camera.distance = hit >= 0 ? std::clamp(hit - 0.3, 0.5, o.follow_distance) : o.follow_distance;
 }
 
+// A directional light's shadow map is centred on its axis through the light's position: the axis is moved
+// through the camera's focus, the light a world's extent up it, above everything that casts a shadow.
+void RunRenderer::Impl::centreShadows() {
+  for (int i = 0; i < scene.nlight; ++i) {
+    mjvLight& light = scene.lights[i];
+    if (!light.directional || !light.castshadow) continue;
+    for (int k = 0; k < 3; ++k)
+      light.pos[k] = static_cast<float>(camera.lookat[k] - light.dir[k] * model->stat.extent);
+  }
+}
+
 // Paths up to t, each method's current position, and the latest radar scan.
 void RunRenderer::Impl::decorate(double t, const RenderOptions& o) {
-  for (const DrawnPath& path : paths) {
+  strips.resize(paths.size());
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    const DrawnPath& path = paths[k];
+    PathStrip& strip = strips[k];
+    strip.xyz.clear();
+    strip.colour = pathColour(path.colour);
     if (path.poses.empty() || t < path.poses.front().t) continue;
     const std::size_t n = std::upper_bound(path.t.begin(), path.t.end(), t) - path.t.begin();
-    for (std::size_t i = 1; i < n; ++i) addLine(scene, path.p[i - 1], path.p[i], o.path_width, path.colour);
+    for (std::size_t i = 0; i < n; ++i) addVertex(strip.xyz, path.p[i]);
     const Eigen::Vector3d now = poseAt(path.poses, t).position;
-    if (n > 0) addLine(scene, path.p[n - 1], now, o.path_width, path.colour);
+    addVertex(strip.xyz, now);
     addSphere(scene, mjGEOM_SPHERE, now, 0.06, path.colour);
   }
   const auto& scans = run.dataset.radar;
@@ -364,6 +387,7 @@ void RunRenderer::render(double t, std::vector<std::uint8_t>& rgb) {
   s.place(t, options_);
   mjv_updateScene(s.model, s.data, &s.option, nullptr, &s.camera, mjCAT_ALL, &s.scene);
   s.scene.flags[mjRND_SHADOW] = options_.shadows;
+  if (s.camera_shadow) s.centreShadows();
   s.scene.flags[mjRND_REFLECTION] = firstReflectance(s.scene) >= options_.min_reflectance;
   s.decorate(t, options_);
   mjrContext& con = s.context->mjr();
@@ -371,6 +395,7 @@ void RunRenderer::render(double t, std::vector<std::uint8_t>& rgb) {
   if (options_.cull_unseen && !s.scene.flags[mjRND_REFLECTION])
     cullUnseenGeoms(s.model, s.scene, static_cast<double>(viewport.width) / viewport.height);
   mjr_render(viewport, &s.scene, &con);
+  drawPathStrips(s.strips, options_.path_width * con.lineWidth);
 
   char clock[64];
   std::snprintf(clock, sizeof(clock), "%.2f s", t);

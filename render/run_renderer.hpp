@@ -30,21 +30,25 @@ struct RenderOptions {
   double follow_heading_window = 1.5;  // s of heading averaged, so the camera does not sway with the trot
   double overview_elevation = -60.0;   // deg
   double path_spacing = 0.05;        // m between the vertices of a drawn path
-  // m a drawn path may stray from the recorded one where a straight segment replaces vertices: each is a
-  // MuJoCo line geom drawn in three passes, the cost of a late frame of a long run. 5 mm is under a pixel
-  // at the follow camera (640x480 at 45 deg fovy spans 7 mm per pixel 4 m away).
+  // m a drawn path may stray from the recorded one where a straight segment replaces vertices (each path
+  // is one GL line strip, render/path_strips.hpp). 5 mm is under a pixel at the follow camera (640x480 at
+  // 45 deg fovy spans 7 mm per pixel 4 m away).
   double path_tolerance = 0.005;
-  float path_width = 3.0f;           // px (MuJoCo draws paths as GL lines)
+  float path_width = 3.0f;           // px
   double radar_point_size = 0.045;   // m, radius of a drawn radar point
   double radar_hold = 0.1;           // s a scan stays drawn (two frames of the 20 Hz radar)
-  int max_geoms = 60000;             // MuJoCo scene capacity: the world plus every path segment
-  // Software rendering pays per sample: 2x multisampling about doubles a frame's time. Shadows cost about
-  // half of it, and a 2048-px map a fifth less than world.xml's 4096, which in a sequence's 70-110-m world
-  // already has 3.4-5.4 cm texels (at 1024 px shadow acne speckles the ground like radar points).
-  // bench/bench_render.cpp measures each.
+  int max_geoms = 60000;             // MuJoCo scene capacity: the world's geoms and the frame's markers
+  // Software rendering pays per sample: 2x multisampling about doubles a frame's time, and shadows cost
+  // about half of it, much of that in filling and clearing the shadow map (bench/bench_render.cpp measures
+  // each). world.xml's 4096-px map spans the whole world, 70-110 m for a sequence: 3.4-5.4 cm texels.
+  // The follow camera's map spans `follow_shadow_radius` around the camera's focus instead: a 2048-px map
+  // then has 2.4-cm texels, for a quarter of the texels to fill. Beyond that radius, 25 m ahead of a camera
+  // 4 m behind the robot, the world is drawn without shadows. The overview keeps the world's map.
   bool shadows = true;
   int multisamples = 0;  // anti-aliasing samples of the off-screen buffer
-  int shadow_size = 0;   // px of the shadow map's side (0: the world's own, world.xml's 4096)
+  double follow_shadow_radius = 25.0;  // m, half the side of the follow camera's shadow map (0: the world's)
+  // px of the shadow map's side (0: 2048 for the follow camera's map, world.xml's 4096 for the world's)
+  int shadow_size = 0;
   // Tessellation of MuJoCo's built-in shapes (0: MuJoCo's, 28 slices, 16 stacks, 4 x 4 quads per box face),
   // paid per vertex on the CPU by llvmpipe, twice with shadows. At 640x480 a 4.5-cm radar sphere spans a few
   // pixels and a leg's capsule about ten, so 12 slices and 8 stacks draw them the same, and flat box faces

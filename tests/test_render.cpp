@@ -11,6 +11,8 @@
 #include <optional>
 #include <sstream>
 
+#include "render/method_style.hpp"
+#include "render/path_strips.hpp"
 #include "render/run_renderer.hpp"
 #include "render/run_video.hpp"
 #include "render/trajectory_alignment.hpp"
@@ -209,6 +211,88 @@ TEST_F(RenderTest, CullingTheUnseenGeomsLeavesTheFramesAsTheyWere) {
     for (std::size_t i = 0; i < whole.size(); ++i) {
       EXPECT_TRUE(culled[i] == whole[i]) << "frame " << i << ", camera " << static_cast<int>(camera);
     }
+  }
+}
+
+// Pixels of a frame within `tolerance` grey levels of `c` in every channel.
+long pixelsOfColour(const std::vector<std::uint8_t>& rgb, const render::Colour& c, int tolerance = 12) {
+  const int want[3] = {static_cast<int>(255 * c.r + 0.5f), static_cast<int>(255 * c.g + 0.5f),
+                       static_cast<int>(255 * c.b + 0.5f)};
+  long n = 0;
+  for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) {
+    bool near = true;
+    for (int k = 0; k < 3; ++k) near = near && std::abs(rgb[i + k] - want[k]) <= tolerance;
+    n += near;
+  }
+  return n;
+}
+
+// The paths are line strips drawn into MuJoCo's frame (render/path_strips.hpp): the estimate's path shows
+// in its colour, from above and behind the robot, and not when the run has no estimate; ahead of the robot,
+// where it has not walked yet, none is drawn.
+TEST_F(RenderTest, PathsAreDrawnInTheirColoursUpToTheFramesTime) {
+  const render::RunRecording run = render::readRunRecording(dir());
+  render::RunRecording bare = run;
+  bare.estimates.clear();
+  const render::Colour coral = render::pathColour(render::methodColour("coral", 0));
+  for (const render::CameraView camera : {render::CameraView::Follow, render::CameraView::Overview}) {
+    render::RenderOptions options;
+    options.width = 320, options.height = 240;
+    options.camera = camera;
+    std::vector<std::uint8_t> with, without, early;
+    {
+      render::RunRenderer renderer(run, kRobot, options);
+      renderer.render(2.5, with);
+      renderer.render(0.3, early);
+    }
+    {
+      render::RunRenderer renderer(bare, kRobot, options);
+      renderer.render(2.5, without);
+    }
+    // 130 pixels of it behind the robot, 35 from above (the 2.5 m walked so far in the whole route's frame).
+    const long least = camera == render::CameraView::Follow ? 80 : 20;
+    EXPECT_GT(pixelsOfColour(with, coral), least) << "camera " << static_cast<int>(camera);
+    EXPECT_LT(pixelsOfColour(without, coral), 5) << "camera " << static_cast<int>(camera);
+    EXPECT_LT(pixelsOfColour(early, coral), pixelsOfColour(with, coral) / 3) << "camera " << static_cast<int>(camera);
+  }
+}
+
+// The follow camera's shadow map covers 25 m around its focus (RenderOptions::follow_shadow_radius) at
+// 2048 px instead of the whole world at 4096: it shadows what the world's map shadows. One of only 4 m
+// still shadows the ground around the robot, which a map left on the sun's fixed axis (15-20 m away
+// here) would not.
+TEST_F(RenderTest, TheFollowCamerasShadowMapShadowsWhatTheWorldsMapDoes) {
+  const render::RunRecording run = render::readRunRecording(dir());
+  auto frame = [&](bool shadows, double radius) {
+    render::RenderOptions options;
+    options.width = 320, options.height = 240;
+    options.shadows = shadows;
+    options.follow_shadow_radius = radius;
+    render::RunRenderer renderer(run, kRobot, options);
+    std::vector<std::uint8_t> rgb;
+    renderer.render(1.5, rgb);
+    return rgb;
+  };
+  const std::vector<std::uint8_t> lit = frame(false, 0.0);
+  // The pixels in shadow: darker than the unshadowed frame by more than 20 grey levels summed over RGB.
+  auto shadowed = [&](const std::vector<std::uint8_t>& rgb) {
+    std::vector<bool> dark(rgb.size() / 3);
+    for (std::size_t i = 0; i < dark.size(); ++i)
+      dark[i] = (lit[3 * i] + lit[3 * i + 1] + lit[3 * i + 2]) - (rgb[3 * i] + rgb[3 * i + 1] + rgb[3 * i + 2]) > 20;
+    return dark;
+  };
+  const std::vector<bool> world = shadowed(frame(true, 0.0));
+  const long in_world = std::count(world.begin(), world.end(), true);
+  EXPECT_GT(in_world, 500);
+  for (const double radius : {25.0, 4.0}) {
+    const std::vector<bool> camera = shadowed(frame(true, radius));
+    const long in_camera = std::count(camera.begin(), camera.end(), true);
+    long both = 0;
+    for (std::size_t i = 0; i < world.size(); ++i) both += world[i] && camera[i];
+    const std::string counts = std::to_string(in_world) + " shadowed pixels with the world's map, " +
+                               std::to_string(in_camera) + " with the camera's of " + std::to_string(radius) + " m";
+    EXPECT_GT(both, (radius > 10.0 ? 0.85 : 0.5) * in_world) << counts;
+    EXPECT_GT(both, 0.85 * in_camera) << counts;
   }
 }
 
