@@ -126,7 +126,7 @@ ResultTable publishedTable(std::string_view table) {
       for (std::string_view v : variants) {
         const std::optional<double> p = publishedValue(table, sequence, v, metric);
         any = any || p.has_value();
-        cells.push_back(p ? std::optional<MetricCell>(MetricCell{*p, std::nullopt, std::nullopt}) : std::nullopt);
+        cells.push_back(p ? std::optional<MetricCell>(MetricCell{*p, std::nullopt, std::nullopt, {}}) : std::nullopt);
       }
       if (any) t.addRow(std::string(sequence) + " / " + std::string(metric), std::move(cells));
     }

@@ -91,7 +91,11 @@ std::string toMarkdown(const ResultTable& table) {
   std::string s;
   if (!table.caption.empty()) s += "**" + markdownText(table.caption) + "**\n\n";
   s += "| " + markdownText(table.row_header) + " |";
-  for (const std::string& k : table.keys) s += " " + markdownText(k) + " |";
+  for (const std::string& k : table.keys) {
+    s += ' ';
+    s += markdownText(k);
+    s += " |";
+  }
   for (const std::string& c : table.columns) {
     s += ' ';
     s += markdownText(c);
@@ -103,7 +107,11 @@ std::string toMarkdown(const ResultTable& table) {
   s += '\n';
   for (const ResultRow& row : table.rows) {
     s += "| " + markdownText(row.name) + " |";
-    for (const std::string& k : row.keys) s += " " + markdownText(k) + " |";
+    for (const std::string& k : row.keys) {
+      s += ' ';
+      s += markdownText(k);
+      s += " |";
+    }
     for (const std::optional<MetricCell>& cell : row.cells) {
       s += ' ';
       if (cell) {

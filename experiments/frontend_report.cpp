@@ -190,7 +190,7 @@ nlohmann::json group(const std::vector<FrontendErrors>& tallies) {
   for (const FrontendErrors& e : tallies) {
     nlohmann::json percentiles = nlohmann::json::object();
     for (const double p : kPercentiles)
-      percentiles["p" + std::to_string(static_cast<int>(p))] = vector(e.percentile(p));
+      percentiles[std::string("p").append(std::to_string(static_cast<int>(p)))] = vector(e.percentile(p));
     out[e.name] = {{"samples", e.samples},
                    {"estimates", e.estimates()},
                    {"rmse_mps", vector(e.rmse())},

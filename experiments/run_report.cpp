@@ -89,12 +89,12 @@ std::string runReport(const ScenarioRun& run, const sim::Scenario& scenario) {
                                     &VariantScore::rte_r, &VariantScore::ate_z, &VariantScore::drift_pct}) {
       const MeanSpread ms = overSeeds(all, v, m);
       if (ms.n == 0) cells.push_back(std::nullopt);
-      else cells.push_back(eval::MetricCell{ms.mean, ms.spread, std::nullopt});
+      else cells.push_back(eval::MetricCell{ms.mean, ms.spread, std::nullopt, {}});
     }
     for (double VariantScore::*m : {&VariantScore::seconds, &VariantScore::frame_median_ms, &VariantScore::frame_p95_ms}) {
       const MeanSpread ms = overSeeds(all, v, m);
       if (ms.n == 0) times.push_back(std::nullopt);
-      else times.push_back(eval::MetricCell{ms.mean, std::nullopt, std::nullopt});
+      else times.push_back(eval::MetricCell{ms.mean, std::nullopt, std::nullopt, {}});
     }
     table.addRow(v, std::move(cells));
     timing.addRow(v, std::move(times));

@@ -355,8 +355,7 @@ ScenarioRun runScenario(sim::Scenario scenario, const ScenarioRunOptions& option
   if (seeds.empty()) seeds.push_back(scenario.seed);
   if (options.duration) scenario.duration = *options.duration;
 
-  RunContext context{options, variants, out, seedFingerprint(scenario, variants, options)};
-  context.several_seeds = seeds.size() > 1;
+  RunContext context{options, variants, out, seedFingerprint(scenario, variants, options), seeds.size() > 1, {}};
   installInterruptHandlers();
   markIncomplete(out, "running (pid " + std::to_string(::getpid()) + "): metrics.csv and report.md are written when "
                       "every seed has ended");

@@ -124,7 +124,9 @@ TEST(ImuMount, TrottingRobotsImuRingsAtTheMountsResonance) {
       if (i >= 1000) accel.push_back((v[5] - v_prev) / m->opt.timestep);  // after the first second
       v_prev = v[5];
     }
-    if (mounted) EXPECT_NEAR(peakFrequency(accel, 1000.0, 30.0, 300.0), ImuMountOptions{}.frequency, 6.0);
+    if (mounted) {
+      EXPECT_NEAR(peakFrequency(accel, 1000.0, 30.0, 300.0), ImuMountOptions{}.frequency, 6.0);
+    }
     double band = 0.0, off = 0.0;  // the resonance band against the band just above it
     for (double f = 50.0; f <= 70.0; f += 1.0) band += amplitudeAt(accel, 1000.0, f);
     for (double f = 100.0; f <= 120.0; f += 1.0) off += amplitudeAt(accel, 1000.0, f);
@@ -295,7 +297,9 @@ TEST(TouchdownSlip, RubberOnConcreteFrictionOnTheDefaultGroundOnly) {
   const World w(scenarioWith("flat_loop", {&ErrorMechanisms::touchdown_slip}), kRobot);
   const mjModel* m = w.model();
   for (int g = 0; g < m->ngeom; ++g)
-    if (m->geom_priority[g] >= 1) EXPECT_DOUBLE_EQ(m->geom_friction[3 * g], 0.7) << g;
+    if (m->geom_priority[g] >= 1) {
+      EXPECT_DOUBLE_EQ(m->geom_friction[3 * g], 0.7) << g;
+    }
   EXPECT_DOUBLE_EQ(groundFriction(1.0, false, {}), 0.7);
   EXPECT_DOUBLE_EQ(groundFriction(1.0, true, {}), 1.0);  // a patch's friction is its own
   EXPECT_DOUBLE_EQ(groundFriction(0.4, false, {}), 0.4);  // so is a scenario's ground friction

@@ -77,8 +77,8 @@ ResultTable sample() {
   t.label = "tab:stair";
   t.row_header = "method";
   t.columns = {"ATE_t", "ATE_z"};
-  t.addRow("Ours", {MetricCell{1.23456, 0.1, 1.562}, MetricCell{0.5, std::nullopt, std::nullopt}});
-  t.addRow("a, b", {std::nullopt, MetricCell{0.25, std::nullopt, 0.717}});
+  t.addRow("Ours", {MetricCell{1.23456, 0.1, 1.562, {}}, MetricCell{0.5, std::nullopt, std::nullopt, {}}});
+  t.addRow("a, b", {std::nullopt, MetricCell{0.25, std::nullopt, 0.717, {}}});
   return t;
 }
 
@@ -107,7 +107,7 @@ TEST(ResultTable, MarkdownCsvAndLatexCarryEveryCell) {
 TEST(ResultTable, RowsMustFitTheColumnsAndNamesAreEscaped) {
   ResultTable t = sample();
   EXPECT_THROW(t.addRow("short", {MetricCell{}}), std::invalid_argument);
-  t.addRow("50% & more_x_y", {MetricCell{1.0, std::nullopt, std::nullopt}, std::nullopt});
+  t.addRow("50% & more_x_y", {MetricCell{1.0, std::nullopt, std::nullopt, {}}, std::nullopt});
   const std::string latex = toLatex(t);
   EXPECT_NE(latex.find("50\\% \\& more\\_x\\_y"), std::string::npos);
   EXPECT_NE(toMarkdown(t).find("| 50% & more_x_y | 1.000 |"), std::string::npos);

@@ -69,7 +69,9 @@ TEST(TerrainPieces, TheRouteClimbsAlongASpiralAndKeepsItsHeading) {
     const RoutePoint p = route.at(2.0 + f * length);
     EXPECT_NEAR(p.position.z(), f * climb, 1e-9) << f;
     EXPECT_NEAR(std::remainder(p.heading - f * 1.5 * std::numbers::pi, 2.0 * std::numbers::pi), 0.0, 1e-9) << f;
-    if (f < 1.0) EXPECT_NEAR(p.grade, 7.0 * kDeg, 1e-12);  // (its end is the straight's start)
+    if (f < 1.0) {
+      EXPECT_NEAR(p.grade, 7.0 * kDeg, 1e-12);  // (its end is the straight's start)
+    }
     // Still on the circle of radius 4 about (2, 4).
     EXPECT_NEAR((p.position.head<2>() - Eigen::Vector2d(2.0, 4.0)).norm(), 4.0, 1e-9);
   }
