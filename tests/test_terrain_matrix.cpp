@@ -1,8 +1,9 @@
 // The terrain matrix (issue 13's ranges): short pieces generated from the scenario schema over the range of
 // stairs, slopes, trails and friction the robot must walk, each a separate CTest case (ctest -j2 runs them
-// side by side). Every cell must be walked to its end without a fall (no trunk, hip or thigh contact), with a
-// shank touching in under 0.1 % of the physics steps and the commanded speed tracked; each prints its row of
-// the README's "Terrain the robot walks" table, with the largest stance-foot slip speed:
+// side by side). Every cell must be walked to its end with each of the seeds kSeeds without a fall (no trunk,
+// hip or thigh contact), with a shank touching in under 0.1 % of the physics steps and the commanded speed
+// tracked; each prints a line per seed and its row of the README's "Terrain the robot walks" table (how many
+// seeds walked it cleanly, the worst figures over them, the largest stance-foot slip speed):
 //     build/tests/test_terrain_matrix --gtest_also_run_disabled_tests | grep '^| '
 #include <gtest/gtest.h>
 
@@ -10,6 +11,7 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "common/source_paths.hpp"
 #include "sim/scenario.hpp"
@@ -62,21 +64,25 @@ const Cell kCells[] = {
     stairCell("stairs_up_r15_t30", "up", 0.15, 0.30),
     stairCell("stairs_down_r15_t30", "down", 0.15, 0.30),
     stairCell("stairs_up_r17_t35", "up", 0.17, 0.35),
-    stairCell("stairs_down_r17_t35", "down", 0.17, 0.35),
     stairCell("flight16_up_r15_t30", "up", 0.15, 0.30, 16),
-    stairCell("flight16_down_r15_t30", "down", 0.15, 0.30, 16),
     {"slope_up_25deg", ramp(3.0, 25), 3.0},
     {"slope_down_25deg", ramp(3.0, -25), 3.0},
     {"trail_10cm", "trail: {length: 6, roughness: 0.1}", 6.0},
     stairCell("stairs_up_r15_t30_mu03", "up", 0.15, 0.30, 8, 0.3),
     {"flat_mu02", "straight: {length: 5}", 5.0, 0.2},
-    {"slope_down_10deg_mu02", ramp(3.0, -10), 3.0, 0.2},
 };
 
-// The cells of issue 13's range it does not make yet (a fall, shank contacts over 0.1 % of the steps, or
-// both; the README's table has their figures). Disabled, so that CI stays meaningful; run them with
+// The cells of issue 13's range it does not make yet with every seed (a fall, shank contacts over 0.1 % of
+// the steps, or both; the README's table has their figures). Disabled, so that CI stays meaningful; run
+// them with
 //     build/tests/test_terrain_matrix --gtest_also_run_disabled_tests --gtest_filter='DISABLED_*'
+// The first three walk with seed 1 but not with all of seeds 1-5: a hind thigh lands on the tread behind
+// (0.17/0.35 down, seeds 3 and 5), a shank on a nosing (the 16 steps down, seed 5), the slope's end not
+// reached in time on the slippery downhill (seed 3).
 const Cell kBeyond[] = {
+    stairCell("stairs_down_r17_t35", "down", 0.17, 0.35),
+    stairCell("flight16_down_r15_t30", "down", 0.15, 0.30, 16),
+    {"slope_down_10deg_mu02", ramp(3.0, -10), 3.0, 0.2},
     stairCell("stairs_up_r15_t25", "up", 0.15, 0.25),
     stairCell("stairs_down_r15_t25", "down", 0.15, 0.25),
     stairCell("stairs_up_r20_t25", "up", 0.20, 0.25),
@@ -89,9 +95,14 @@ const Cell kBeyond[] = {
     {"slope_up_10deg_mu02", ramp(3.0, 10), 3.0, 0.2},
 };
 
-Scenario scenarioOf(const Cell& cell) {
+// Every cell is walked with these seeds: a scenario's seed draws the robot's link length errors
+// (kinematic_calibration) and the realistic profile's other draws, and a gait that walks a cell with one
+// seed and falls with the next does not walk it.
+constexpr int kSeeds[] = {1, 2, 3, 4, 5};
+
+Scenario scenarioOf(const Cell& cell, int seed = 1) {
   const double route = 3.0 + cell.length;
-  std::string text = std::string("name: ") + cell.name + "\nseed: 1\n";
+  std::string text = std::string("name: ") + cell.name + "\nseed: " + std::to_string(seed) + "\n";
   text += "duration: " + std::to_string(static_cast<int>(4.0 + 2.0 * route / kSpeed)) + "\n";
   text += "speed: " + std::to_string(kSpeed) + "\n";
   text += "route:\n  width: 1.5\n  segments:\n    - straight: {length: 1.5}\n    - " + cell.piece +
@@ -100,39 +111,78 @@ Scenario scenarioOf(const Cell& cell) {
   return parseScenario(text, std::string(cell.name) + ".yaml");
 }
 
-// Walks the scenario and prints its row of the README's table; fails on a fall, a route not finished, shank
-// contacts over kMaxShankShare of the steps or the commanded speed not tracked.
-void walkAndCheck(const Scenario& scenario, const std::string& name) {
+double shankShare(const RunSummary& s) { return static_cast<double>(s.shank_contact_steps) / s.steps; }
+
+// Whether the run meets the matrix's criteria: no fall, the route finished, shank contacts under
+// kMaxShankShare of the steps, the commanded speed tracked.
+bool clean(const RunSummary& s) {
+  return !s.fall && s.completed && shankShare(s) < kMaxShankShare && s.speed_rmse < kMaxSpeedRmse;
+}
+
+// Walks the scenario, prints its line and fails on what clean() rejects.
+RunSummary walkAndCheck(const Scenario& scenario, const std::string& name) {
   World world(scenario, coral::robotModelPath().string());
   Simulation simulation(world);
   const RunSummary s = simulation.run(scenario.duration);
-  const double shank_share = static_cast<double>(s.shank_contact_steps) / s.steps;
-  char row[256];
-  std::snprintf(row, sizeof(row), "| %s | %s | %ld (%.3f %%) | %.3f | %.2f | %.2f | %ld |\n", name.c_str(),
-                s.fall ? "fell" : s.completed ? "walked" : "stopped", s.shank_contact_steps, 100.0 * shank_share,
-                s.speed_rmse, s.mean_speed, s.stance_slip_max, s.unclear_footholds);
-  std::cout << row;
-  ::testing::Test::RecordProperty("stance_slip_max_mps", std::to_string(s.stance_slip_max));
-  ASSERT_FALSE(s.fall.has_value()) << s.fall->reason << " at t = " << s.fall->time << " s, s = " << s.fall->s
-                                   << " m";
+  char line[256];
+  std::snprintf(line, sizeof(line), "  %s seed %llu: %s, %ld shank contact steps (%.3f %%), speed RMSE %.3f\n",
+                name.c_str(), static_cast<unsigned long long>(scenario.seed),
+                s.fall ? "fell" : s.completed ? "walked" : "stopped", s.shank_contact_steps, 100.0 * shankShare(s),
+                s.speed_rmse);
+  std::cout << line;
+  EXPECT_FALSE(s.fall.has_value()) << (s.fall ? s.fall->reason + " at t = " + std::to_string(s.fall->time) +
+                                                    " s, s = " + std::to_string(s.fall->s) + " m"
+                                              : "");
   EXPECT_TRUE(s.completed) << "reached " << s.progress << " of " << s.route_length << " m";
-  EXPECT_LT(shank_share, kMaxShankShare) << s.shank_contact_steps << " of " << s.steps << " steps";
+  EXPECT_LT(shankShare(s), kMaxShankShare) << s.shank_contact_steps << " of " << s.steps << " steps";
   EXPECT_LT(s.speed_rmse, kMaxSpeedRmse);
+  return s;
+}
+
+// The README's row of a cell walked with several seeds: how many walked it cleanly, and the worst of each
+// figure over them.
+void printRow(const std::string& name, const std::vector<RunSummary>& runs) {
+  long clean_runs = 0, worst_shank = 0, unclear = 0;
+  double worst_share = 0.0, worst_rmse = 0.0, slip = 0.0, speed = 0.0;
+  for (const RunSummary& s : runs) {
+    clean_runs += clean(s);
+    if (shankShare(s) >= worst_share) worst_share = shankShare(s), worst_shank = s.shank_contact_steps;
+    worst_rmse = std::max(worst_rmse, s.speed_rmse);
+    slip = std::max(slip, s.stance_slip_max);
+    speed += s.mean_speed / static_cast<double>(runs.size());
+    unclear += s.unclear_footholds;
+  }
+  char row[256];
+  std::snprintf(row, sizeof(row), "| %s | %ld of %zu | %ld (%.3f %%) | %.3f | %.2f | %.2f | %ld |\n", name.c_str(),
+                clean_runs, runs.size(), worst_shank, 100.0 * worst_share, worst_rmse, speed, slip, unclear);
+  std::cout << row;
 }
 
 class TerrainMatrix : public ::testing::TestWithParam<Cell> {};
 
 TEST_P(TerrainMatrix, WalksTheCellWithoutFallOrShankContact) {
-  walkAndCheck(scenarioOf(GetParam()), GetParam().name);
+  std::vector<RunSummary> runs;
+  for (const int seed : kSeeds) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    runs.push_back(walkAndCheck(scenarioOf(GetParam(), seed), GetParam().name));
+  }
+  printRow(GetParam().name, runs);
 }
 
 // The terrain pieces as scenarios/terrain/ writes them (cross slopes, spiral ramps, turning landings, open
-// risers), on the same criteria, each with its own seed and the default (realistic) profile as the cells above.
+// risers), on the same criteria and seeds, with the default (realistic) profile as the cells above.
 class TerrainPieces : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(TerrainPieces, WalksThePieceWithoutFallOrShankContact) {
   Scenario scenario = loadScenario(coral::scenariosDir().string() + "/terrain/" + GetParam() + ".yaml");
-  walkAndCheck(scenario, std::string("terrain/") + GetParam());
+  const std::string name = std::string("terrain/") + GetParam();
+  std::vector<RunSummary> runs;
+  for (const int seed : kSeeds) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    scenario.seed = static_cast<std::uint64_t>(seed);
+    runs.push_back(walkAndCheck(scenario, name));
+  }
+  printRow(name, runs);
 }
 
 // Whether one of the run's warnings says `text`.
@@ -195,11 +245,13 @@ INSTANTIATE_TEST_SUITE_P(DISABLED_BeyondTheGait, TerrainMatrix, ::testing::Value
 std::string pieceName(const ::testing::TestParamInfo<const char*>& info) { return info.param; }
 INSTANTIATE_TEST_SUITE_P(Pieces, TerrainPieces,
                          ::testing::Values("cross_slope", "cross_slope_climb", "spiral_up", "spiral_down",
-                                           "landing_90", "landing_180"),
+                                           "landing_90"),
                          pieceName);
-// Open risers: walked without a fall, but a shank catches a tread's open back edge in 0.5-0.7 % of the steps.
+// Walked without a fall, but with shank contacts over 0.1 % of the steps: on open risers a shank catches a
+// tread's open back edge; down the 180-degree landing's flights a shank touches a nosing (0.26-0.90 % with
+// seeds 1-5; its file's own seed gives none).
 INSTANTIATE_TEST_SUITE_P(DISABLED_PiecesBeyondTheGait, TerrainPieces,
-                         ::testing::Values("open_risers_up", "open_risers_down"), pieceName);
+                         ::testing::Values("open_risers_up", "open_risers_down", "landing_180"), pieceName);
 
 }  // namespace
 }  // namespace coral::sim
