@@ -71,7 +71,9 @@ void renderFrames(benchmark::State& state) {
   options.height = static_cast<int>(state.range(1));
   options.shadows = state.range(2) != 0;
   options.multisamples = static_cast<int>(state.range(3));
-  if (state.range(4) == 0) options.follow_shadow_radius = 0.0;  // the world's 4096-px map, not the camera's
+  // The camera's 2048-px map over 10 m around its focus, or the world's 4096-px map. The 3-s actors world
+  // (extent 23 m) is too small for the default 25 m to be finer than its own map, so it would keep that.
+  options.follow_shadow_radius = state.range(4) != 0 ? 10.0 : 0.0;
   if (state.range(5) != 0) options.min_reflectance = 0.0f;  // the ground mirrored, as MuJoCo does
   const bool long_paths = state.range(6) != 0;
   options.cull_unseen = state.range(7) != 0;
@@ -104,9 +106,10 @@ void readBack(benchmark::State& state) {
 
 }  // namespace
 
-// width, height, shadows, multisamples, the follow camera's shadow map (1: the default, 2048 px over 25 m
-// around its focus; 0: the world's 4096 px over the whole world), the ground mirrored (1) or not (0: the
-// default, RenderOptions::min_reflectance), long paths, unseen geoms culled (1: the default).
+// width, height, shadows, multisamples, the follow camera's shadow map (1: 2048 px over 10 m around its
+// focus, as a sequence's world gets over 25 m; 0: the world's 4096 px over the whole world), the ground
+// mirrored (1) or not (0: the default, RenderOptions::min_reflectance), long paths, unseen geoms culled (1:
+// the default).
 BENCHMARK(renderFrames)
     ->ArgNames({"w", "h", "shadows", "msaa", "camshadow", "reflect", "long", "cull"})
     ->Args({640, 480, 1, 0, 1, 0, 0, 1})

@@ -249,13 +249,19 @@ RunRenderer::RunRenderer(const RunRecording& run, const std::string& robot_mjcf,
   if (options_.stacks > 0) s.model->vis.quality.numstacks = options_.stacks;
   if (options_.box_quads > 0) s.model->vis.quality.numquads = options_.box_quads;
   // The follow camera's shadow map (RenderOptions::follow_shadow_radius): MuJoCo's spans stat.extent times
-  // vis.map.shadowclip either side of the sun's axis, which render() moves onto the camera's focus.
-  s.camera_shadow = options_.camera == CameraView::Follow && options_.follow_shadow_radius > 0.0;
+  // vis.map.shadowclip either side of the sun's axis, which render() moves onto the camera's focus. Only
+  // where its texels are no coarser than the world's map's: a short scenario's world (extent 15-25 m)
+  // keeps its own.
+  const int camera_size = options_.shadow_size > 0 ? options_.shadow_size : kCameraShadowSize;
+  const int world_size = options_.shadow_size > 0 ? options_.shadow_size : s.model->vis.quality.shadowsize;
+  s.camera_shadow = options_.camera == CameraView::Follow && options_.follow_shadow_radius > 0.0 &&
+                    options_.follow_shadow_radius / camera_size <= s.model->stat.extent / world_size;
   if (s.camera_shadow) {
     s.model->vis.map.shadowclip = static_cast<float>(options_.follow_shadow_radius / s.model->stat.extent);
-    s.model->vis.quality.shadowsize = kCameraShadowSize;
+    s.model->vis.quality.shadowsize = camera_size;
+  } else if (options_.shadow_size > 0) {
+    s.model->vis.quality.shadowsize = options_.shadow_size;
   }
-  if (options_.shadow_size > 0) s.model->vis.quality.shadowsize = options_.shadow_size;
   s.context = std::make_unique<OffscreenContext>(s.model, options_.width, options_.height);
   mjv_defaultScene(&s.scene);
   mjv_makeScene(s.model, &s.scene, options_.max_geoms);

@@ -43,7 +43,9 @@ struct RenderOptions {
   // each). world.xml's 4096-px map spans the whole world, 70-110 m for a sequence: 3.4-5.4 cm texels.
   // The follow camera's map spans `follow_shadow_radius` around the camera's focus instead: a 2048-px map
   // then has 2.4-cm texels, for a quarter of the texels to fill. Beyond that radius, 25 m ahead of a camera
-  // 4 m behind the robot, the world is drawn without shadows. The overview keeps the world's map.
+  // 4 m behind the robot, the world is drawn without shadows. The overview keeps the world's map, and so
+  // does a world whose extent (the half side of its map) is under twice the radius, as a short scenario's
+  // 15-25 m: its own map is then at least as fine.
   bool shadows = true;
   int multisamples = 0;  // anti-aliasing samples of the off-screen buffer
   double follow_shadow_radius = 25.0;  // m, half the side of the follow camera's shadow map (0: the world's)

@@ -257,10 +257,11 @@ TEST_F(RenderTest, PathsAreDrawnInTheirColoursUpToTheFramesTime) {
   }
 }
 
-// The follow camera's shadow map covers 25 m around its focus (RenderOptions::follow_shadow_radius) at
-// 2048 px instead of the whole world at 4096: it shadows what the world's map shadows. One of only 4 m
-// still shadows the ground around the robot, which a map left on the sun's fixed axis (15-20 m away
-// here) would not.
+// The follow camera's shadow map covers follow_shadow_radius around its focus (25 m at 2048 px in a
+// sequence's world instead of the whole world at 4096): it shadows what the world's map shadows. The
+// actors world (extent 23 m) is too small for 25 m to be finer than its own map, which it keeps (the same
+// pixels); a 10-m map is used and shadows what the world's does, and one of only 4 m still shadows the
+// ground around the robot, which a map left on the sun's fixed axis (15-20 m away here) would not.
 TEST_F(RenderTest, TheFollowCamerasShadowMapShadowsWhatTheWorldsMapDoes) {
   const render::RunRecording run = render::readRunRecording(dir());
   auto frame = [&](bool shadows, double radius) {
@@ -273,7 +274,8 @@ TEST_F(RenderTest, TheFollowCamerasShadowMapShadowsWhatTheWorldsMapDoes) {
     renderer.render(1.5, rgb);
     return rgb;
   };
-  const std::vector<std::uint8_t> lit = frame(false, 0.0);
+  const std::vector<std::uint8_t> lit = frame(false, 0.0), world_map = frame(true, 0.0);
+  EXPECT_TRUE(frame(true, render::RenderOptions{}.follow_shadow_radius) == world_map);
   // The pixels in shadow: darker than the unshadowed frame by more than 20 grey levels summed over RGB.
   auto shadowed = [&](const std::vector<std::uint8_t>& rgb) {
     std::vector<bool> dark(rgb.size() / 3);
@@ -281,17 +283,19 @@ TEST_F(RenderTest, TheFollowCamerasShadowMapShadowsWhatTheWorldsMapDoes) {
       dark[i] = (lit[3 * i] + lit[3 * i + 1] + lit[3 * i + 2]) - (rgb[3 * i] + rgb[3 * i + 1] + rgb[3 * i + 2]) > 20;
     return dark;
   };
-  const std::vector<bool> world = shadowed(frame(true, 0.0));
+  const std::vector<bool> world = shadowed(world_map);
   const long in_world = std::count(world.begin(), world.end(), true);
   EXPECT_GT(in_world, 500);
-  for (const double radius : {25.0, 4.0}) {
-    const std::vector<bool> camera = shadowed(frame(true, radius));
+  for (const double radius : {10.0, 4.0}) {
+    const std::vector<std::uint8_t> rgb = frame(true, radius);
+    EXPECT_FALSE(rgb == world_map) << radius << " m: the world's map was kept";
+    const std::vector<bool> camera = shadowed(rgb);
     const long in_camera = std::count(camera.begin(), camera.end(), true);
     long both = 0;
     for (std::size_t i = 0; i < world.size(); ++i) both += world[i] && camera[i];
     const std::string counts = std::to_string(in_world) + " shadowed pixels with the world's map, " +
                                std::to_string(in_camera) + " with the camera's of " + std::to_string(radius) + " m";
-    EXPECT_GT(both, (radius > 10.0 ? 0.85 : 0.5) * in_world) << counts;
+    EXPECT_GT(both, (radius > 5.0 ? 0.85 : 0.5) * in_world) << counts;
     EXPECT_GT(both, 0.85 * in_camera) << counts;
   }
 }
