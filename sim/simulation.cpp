@@ -28,8 +28,8 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 std::vector<std::string> gaitWarnings(const RunSummary& s, double clean_shank_share) {
   std::vector<std::string> out;
   char text[240];
-  const double shank_share = s.steps > 0 ? static_cast<double>(s.shank_contact_steps) / s.steps : 0.0;
-  if (shank_share > clean_shank_share) {
+  const double shank_share = s.shankContactShare();
+  if (shank_share > clean_shank_share) {  // false for a run of no steps (NaN)
     std::snprintf(text, sizeof(text),
                   "a shank touched the terrain in %.2f %% of the steps (over the %.1f %% of a clean walk): the "
                   "terrain is beyond what the gait walks cleanly (README: Terrain the robot walks)",

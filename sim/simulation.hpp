@@ -65,6 +65,8 @@ struct RunSummary {
   double lateral_max = 0.0;       // m
   long shank_contact_steps = 0;   // physics steps with a shank touching anything (grazing a step nose)
   long steps = 0;
+  // The share of the physics steps with a shank touching (NaN for a run of no steps).
+  double shankContactShare() const { return static_cast<double>(shank_contact_steps) / steps; }
   // m/s, the fastest a stance foot (normal force over the contact detector's 20 N release threshold) slid
   // over the ground at its contact point (sim/foot_contacts' footSlipSpeeds), over the run.
   double stance_slip_max = 0.0;

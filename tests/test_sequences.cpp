@@ -150,7 +150,7 @@ TEST_P(Stress, WalksToTheEndWithoutFalling) {
   const RunSummary s = walkStress(GetParam());
   ASSERT_FALSE(s.fall.has_value()) << s.fall->reason << " at t = " << s.fall->time << " s, s = " << s.fall->s << " m";
   EXPECT_TRUE(s.completed) << "reached " << s.progress << " of " << s.route_length << " m";
-  const double shank_share = static_cast<double>(s.shank_contact_steps) / s.steps;
+  const double shank_share = s.shankContactShare();
   std::cout << GetParam() << ": shank contact " << 100.0 * shank_share << " % of steps\n";
   EXPECT_LT(shank_share, 0.01);
 }

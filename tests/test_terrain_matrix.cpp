@@ -22,7 +22,8 @@ namespace coral::sim {
 namespace {
 
 constexpr double kSpeed = 0.85;      // m/s, the scenarios' walking speed (the paper's 0.8-0.9 m/s band)
-constexpr double kMaxShankShare = 0.001;
+// The run's own criterion for a clean walk (SimulationOptions::clean_shank_share, issue 13's 0.1 %).
+const double kMaxShankShare = SimulationOptions{}.clean_shank_share;
 // m/s RMS of the horizontal speed against the command over the walking time: a quarter of the command.
 constexpr double kMaxSpeedRmse = 0.2;
 
@@ -100,9 +101,9 @@ const Cell kBeyond[] = {
 // seed and falls with the next does not walk it.
 constexpr int kSeeds[] = {1, 2, 3, 4, 5};
 
-Scenario scenarioOf(const Cell& cell, int seed = 1) {
+Scenario scenarioOf(const Cell& cell) {
   const double route = 3.0 + cell.length;
-  std::string text = std::string("name: ") + cell.name + "\nseed: " + std::to_string(seed) + "\n";
+  std::string text = std::string("name: ") + cell.name + "\nseed: 1\n";
   text += "duration: " + std::to_string(static_cast<int>(4.0 + 2.0 * route / kSpeed)) + "\n";
   text += "speed: " + std::to_string(kSpeed) + "\n";
   text += "route:\n  width: 1.5\n  segments:\n    - straight: {length: 1.5}\n    - " + cell.piece +
@@ -111,12 +112,10 @@ Scenario scenarioOf(const Cell& cell, int seed = 1) {
   return parseScenario(text, std::string(cell.name) + ".yaml");
 }
 
-double shankShare(const RunSummary& s) { return static_cast<double>(s.shank_contact_steps) / s.steps; }
-
 // Whether the run meets the matrix's criteria: no fall, the route finished, shank contacts under
 // kMaxShankShare of the steps, the commanded speed tracked.
 bool clean(const RunSummary& s) {
-  return !s.fall && s.completed && shankShare(s) < kMaxShankShare && s.speed_rmse < kMaxSpeedRmse;
+  return !s.fall && s.completed && s.shankContactShare() < kMaxShankShare && s.speed_rmse < kMaxSpeedRmse;
 }
 
 // Walks the scenario, prints its line and fails on what clean() rejects.
@@ -127,14 +126,14 @@ RunSummary walkAndCheck(const Scenario& scenario, const std::string& name) {
   char line[256];
   std::snprintf(line, sizeof(line), "  %s seed %llu: %s, %ld shank contact steps (%.3f %%), speed RMSE %.3f\n",
                 name.c_str(), static_cast<unsigned long long>(scenario.seed),
-                s.fall ? "fell" : s.completed ? "walked" : "stopped", s.shank_contact_steps, 100.0 * shankShare(s),
-                s.speed_rmse);
+                s.fall ? "fell" : s.completed ? "walked" : "stopped", s.shank_contact_steps,
+                100.0 * s.shankContactShare(), s.speed_rmse);
   std::cout << line;
   EXPECT_FALSE(s.fall.has_value()) << (s.fall ? s.fall->reason + " at t = " + std::to_string(s.fall->time) +
                                                     " s, s = " + std::to_string(s.fall->s) + " m"
                                               : "");
   EXPECT_TRUE(s.completed) << "reached " << s.progress << " of " << s.route_length << " m";
-  EXPECT_LT(shankShare(s), kMaxShankShare) << s.shank_contact_steps << " of " << s.steps << " steps";
+  EXPECT_LT(s.shankContactShare(), kMaxShankShare) << s.shank_contact_steps << " of " << s.steps << " steps";
   EXPECT_LT(s.speed_rmse, kMaxSpeedRmse);
   return s;
 }
@@ -146,7 +145,7 @@ void printRow(const std::string& name, const std::vector<RunSummary>& runs) {
   double worst_share = 0.0, worst_rmse = 0.0, slip = 0.0, speed = 0.0;
   for (const RunSummary& s : runs) {
     clean_runs += clean(s);
-    if (shankShare(s) >= worst_share) worst_share = shankShare(s), worst_shank = s.shank_contact_steps;
+    if (s.shankContactShare() >= worst_share) worst_share = s.shankContactShare(), worst_shank = s.shank_contact_steps;
     worst_rmse = std::max(worst_rmse, s.speed_rmse);
     slip = std::max(slip, s.stance_slip_max);
     speed += s.mean_speed / static_cast<double>(runs.size());
@@ -158,24 +157,8 @@ void printRow(const std::string& name, const std::vector<RunSummary>& runs) {
   std::cout << row;
 }
 
-class TerrainMatrix : public ::testing::TestWithParam<Cell> {};
-
-TEST_P(TerrainMatrix, WalksTheCellWithoutFallOrShankContact) {
-  std::vector<RunSummary> runs;
-  for (const int seed : kSeeds) {
-    SCOPED_TRACE("seed " + std::to_string(seed));
-    runs.push_back(walkAndCheck(scenarioOf(GetParam(), seed), GetParam().name));
-  }
-  printRow(GetParam().name, runs);
-}
-
-// The terrain pieces as scenarios/terrain/ writes them (cross slopes, spiral ramps, turning landings, open
-// risers), on the same criteria and seeds, with the default (realistic) profile as the cells above.
-class TerrainPieces : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(TerrainPieces, WalksThePieceWithoutFallOrShankContact) {
-  Scenario scenario = loadScenario(coral::scenariosDir().string() + "/terrain/" + GetParam() + ".yaml");
-  const std::string name = std::string("terrain/") + GetParam();
+// walkAndCheck with each of kSeeds in place of the scenario's own seed, then the README's row.
+void walkEverySeed(Scenario scenario, const std::string& name) {
   std::vector<RunSummary> runs;
   for (const int seed : kSeeds) {
     SCOPED_TRACE("seed " + std::to_string(seed));
@@ -183,6 +166,21 @@ TEST_P(TerrainPieces, WalksThePieceWithoutFallOrShankContact) {
     runs.push_back(walkAndCheck(scenario, name));
   }
   printRow(name, runs);
+}
+
+class TerrainMatrix : public ::testing::TestWithParam<Cell> {};
+
+TEST_P(TerrainMatrix, WalksTheCellWithoutFallOrShankContact) {
+  walkEverySeed(scenarioOf(GetParam()), GetParam().name);
+}
+
+// The terrain pieces as scenarios/terrain/ writes them (cross slopes, spiral ramps, turning landings, open
+// risers), on the same criteria and seeds, with the default (realistic) profile as the cells above.
+class TerrainPieces : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(TerrainPieces, WalksThePieceWithoutFallOrShankContact) {
+  walkEverySeed(loadScenario(coral::scenariosDir().string() + "/terrain/" + GetParam() + ".yaml"),
+                std::string("terrain/") + GetParam());
 }
 
 // Whether one of the run's warnings says `text`.
@@ -233,7 +231,7 @@ TEST(TerrainMatrixWarnings, ShankContactsBeyondACleanWalkAreAWarning) {
     World world(scenario, coral::robotModelPath().string());
     Simulation simulation(world);
     const RunSummary s = simulation.run(scenario.duration);
-    const bool over = static_cast<double>(s.shank_contact_steps) / s.steps > kMaxShankShare;
+    const bool over = s.shankContactShare() > kMaxShankShare;
     EXPECT_EQ(over, std::string(cell.name) == "steep") << cell.name << ": " << s.shank_contact_steps << " steps";
     EXPECT_EQ(hasWarning(s, "a shank touched the terrain"), over) << cell.name;
   }

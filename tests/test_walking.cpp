@@ -54,7 +54,7 @@ TEST_P(Walking, CompletesWithoutFallingAndStopsAtTheEnd) {
   EXPECT_LT(s.lateral_max, 0.25);
   // Only the feet touch the ground: the trunk, hips and thighs never do (the run would have fallen), and
   // neither do the shanks.
-  const double shank_share = static_cast<double>(s.shank_contact_steps) / s.steps;
+  const double shank_share = s.shankContactShare();
   std::cout << name << " (" << profile << "): " << s.duration << " s, mean speed " << s.mean_speed
             << " m/s, speed rmse " << s.speed_rmse << " m/s, heading rmse " << s.heading_rmse * 180.0 / M_PI
             << " deg, lateral rmse " << s.lateral_rmse << " m, shank contact " << 100.0 * shank_share
@@ -119,9 +119,9 @@ TEST(LongRun, MixedLoopOf300SecondsWithoutAFall) {
   EXPECT_GE(s.duration, 290.0);
   EXPECT_LT(s.end_distance, 0.5);
   // Over 300 s a shank still grazes a step's nose now and then (0.05 % of the steps today).
-  EXPECT_LT(static_cast<double>(s.shank_contact_steps) / s.steps, 0.001);
+  EXPECT_LT(s.shankContactShare(), 0.001);
   std::cout << "mixed_loop: " << s.duration << " s, " << s.distance_walked << " m, mean speed " << s.mean_speed
-            << " m/s, shank contact " << 100.0 * s.shank_contact_steps / s.steps << " % of steps\n";
+            << " m/s, shank contact " << 100.0 * s.shankContactShare() << " % of steps\n";
 }
 
 }  // namespace
