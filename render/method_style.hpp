@@ -15,6 +15,10 @@ struct Colour {
 inline constexpr Colour kTruthPlotColour{0.0f, 0.0f, 0.0f};
 inline constexpr Colour kTruthVideoColour{1.0f, 1.0f, 1.0f};
 
+// The video scene's lights sum to about 1.3 (ambient 0.3, head light 0.4, sun 0.6 at an angle) on a lit
+// surface: decorations are given this share of their colour so that they come out as the legend's swatches.
+inline constexpr float kLitGain = 0.75f;
+
 // `index` is the method's position among the drawn methods, used for names the table does not know.
 Colour methodColour(const std::string& method, int index);
 

@@ -7,7 +7,7 @@
 namespace coral::render {
 
 Colour pathColour(const Colour& c) {
-  auto twice = [](float v) { return std::min(1.0f, 1.5f * v); };
+  auto twice = [](float v) { return std::min(1.0f, 2.0f * kLitGain * v); };
   return {twice(c.r), twice(c.g), twice(c.b)};
 }
 

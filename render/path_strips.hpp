@@ -9,7 +9,7 @@
 namespace coral::render {
 
 // A path's colour as drawn. MuJoCo drew paths as unlit line geoms, twice: in its colour pass and again,
-// added, in its shadow pass, at 0.75 of the colour each time; the strips keep that look.
+// added, in its shadow pass, at kLitGain of the colour each time; the strips keep that look.
 Colour pathColour(const Colour& c);
 
 struct PathStrip {

@@ -98,10 +98,6 @@ DrawnPath makePath(std::string label, Colour colour, const std::vector<msg::Pose
   return path;
 }
 
-// The scene's lights sum to about 1.3 (ambient 0.3, head light 0.4, sun 0.6 at an angle) on a lit surface:
-// decorations are given 0.75 of their colour so that they come out as the legend's swatches show them.
-constexpr float kLitGain = 0.75f;
-
 constexpr int kCameraShadowSize = 2048;  // px, the follow camera's shadow map (RenderOptions::shadow_size)
 
 mjvGeom* addGeom(mjvScene& scene) { return scene.ngeom < scene.maxgeom ? scene.geoms + scene.ngeom++ : nullptr; }
