@@ -1,11 +1,17 @@
 #pragma once
 // Turns the route into trot commands: walk along the centre line at the segment's speed, steer back onto
-// it (pure pursuit on a look-ahead point), hold the trunk at a fixed height over the route's surface and
-// pitch it with the surface's slope, start gently and stop at the route's end.
+// it (pure pursuit on a look-ahead point), hold the trunk at a fixed height over the surface and pitch it
+// with the surface's slope, start gently and stop at the route's end.
+// The route is the robot's path plan: its centre line in the plane and its speeds. The surface under that
+// line is what the terrain probe (the robot's perception) measures, never the route's own heights, so a
+// trail's bumps or a stair's nosing are seen as they are built.
 #include <Eigen/Core>
+
+#include <vector>
 
 #include "sim/gait_controller.hpp"
 #include "sim/route.hpp"
+#include "sim/terrain_probe.hpp"
 
 namespace coral::sim {
 
@@ -20,6 +26,9 @@ struct RouteFollowerOptions {
   double hip_distance = 0.40;   // m, hips ahead of and behind the trunk centre (the robot's geometry)
   double stance_window = 0.15;  // m either side of a hip: where its feet stand during a stance
   double smoothing_time = 0.1;  // s, low-pass of the surface height and slope (stairs are steps)
+  // m of arc length between the surface heights probed along the centre line: a tenth of the spacing at
+  // which the gait controller looks for step edges, so the map puts them where they are built.
+  double map_spacing = 0.001;
   double stop_tolerance = 0.05; // m from the end: stop walking
 };
 
@@ -28,7 +37,8 @@ class RouteFollower {
   explicit RouteFollower(const Route& route, RouteFollowerOptions options = {});
 
   // Command for the trunk at position p with heading yaw at time t; dt is the time since the last call.
-  GaitCommand command(double t, double dt, const Eigen::Vector3d& p, double yaw);
+  // The probe measures the surface along the centre line ahead of and behind the trunk.
+  GaitCommand command(double t, double dt, const Eigen::Vector3d& p, double yaw, const TerrainProbe& probe);
 
   double progress() const { return s_; }                 // arc length reached (m)
   double lateralError() const { return lateral_; }       // m, + left of the centre line
@@ -41,6 +51,11 @@ class RouteFollower {
   RouteFollowerOptions options_;
   double s_ = 0.0, lateral_ = 0.0, heading_error_ = 0.0, speed_ = 0.0;
   double height_ = 0.0, slope_ = 0.0;  // smoothed surface height under the trunk and its slope
+  // Surface height probed at every map_spacing of arc length, NaN until first needed. The terrain is
+  // static, so each centre-line point is probed once, as a map built from perception would hold it
+  // (18 rays a step, a height field's among them, cost a tenth of the physics).
+  std::vector<double> surface_;
+  double surface(double s, const TerrainProbe& probe, double from_z);
   bool initialised_ = false, finished_ = false;
 };
 

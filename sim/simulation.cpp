@@ -116,7 +116,7 @@ bool Simulation::step() {
   world_.actors().update(d->time, d);
   mj_step1(m, d);
   const Eigen::Vector3d p(d->xpos + 3 * trunk_body_);
-  const GaitCommand command = follower_.command(d->time, m->opt.timestep, p, yawOf(d->xquat + 4 * trunk_body_));
+  const GaitCommand command = follower_.command(d->time, m->opt.timestep, p, yawOf(d->xquat + 4 * trunk_body_), probe_);
   controller_.compute(d, command, probe_, d->ctrl);
   mj_step2(m, d);
   shank_touching_ = false;

@@ -78,8 +78,8 @@ const Cell kCells[] = {
 // them with
 //     build/tests/test_terrain_matrix --gtest_also_run_disabled_tests --gtest_filter='DISABLED_*'
 // The first three walk with seed 1 but not with all of seeds 1-5: a hind thigh lands on the tread behind
-// (0.17/0.35 down, seeds 3 and 5), a shank on a nosing (the 16 steps down, seed 5), the slope's end not
-// reached in time on the slippery downhill (seed 3).
+// (0.17/0.35 down, seed 3), a shank on a nosing (the 16 steps down, seeds 2 and 5), on the slippery downhill
+// the slope's end not reached in time (seed 3) or the speed not tracked (seed 4).
 const Cell kBeyond[] = {
     stairCell("stairs_down_r17_t35", "down", 0.17, 0.35),
     stairCell("flight16_down_r15_t30", "down", 0.15, 0.30, 16),
@@ -246,8 +246,8 @@ INSTANTIATE_TEST_SUITE_P(Pieces, TerrainPieces,
                                            "landing_90"),
                          pieceName);
 // Walked without a fall, but with shank contacts over 0.1 % of the steps: on open risers a shank catches a
-// tread's open back edge; down the 180-degree landing's flights a shank touches a nosing (0.26-0.90 % with
-// seeds 1-5; its file's own seed gives none).
+// tread's open back edge; down the 180-degree landing's flights a shank touches a nosing (0.77-1.81 % with
+// seeds 1-5).
 INSTANTIATE_TEST_SUITE_P(DISABLED_PiecesBeyondTheGait, TerrainPieces,
                          ::testing::Values("open_risers_up", "open_risers_down", "landing_180"), pieceName);
 

@@ -356,12 +356,46 @@ TEST(World, SpiralRampClimbsWithTheRouteAcrossItsWholeWidth) {
   const double dt = 0.02;
   for (double t = 0.0, s = 0.0; s < turn.s0 + 0.6 * turn.length; t += dt, s += 0.8 * dt) {
     const RoutePoint p = r.at(s);
-    c = follower.command(t, dt, p.position + Eigen::Vector3d(0, 0, 0.5), p.heading);
+    c = follower.command(t, dt, p.position + Eigen::Vector3d(0, 0, 0.5), p.heading, probe);
   }
   const RoutePoint here = r.at(follower.progress());
   EXPECT_NEAR(c.height - RouteFollowerOptions{}.trunk_height, here.position.z(), 0.03);
   EXPECT_NEAR(c.climb_rate, follower.commandedSpeed() * std::tan(g), 0.02);
   EXPECT_NEAR(c.yaw_rate, follower.commandedSpeed() / turn.radius, 0.02);
+}
+
+// The follower takes the surface from the terrain probe (the robot's perception), not from the route: on a
+// level trail the route's heights are flat, yet the trunk is asked to ride the bumps under its hips.
+TEST(World, RouteFollowerTakesTheSurfaceFromTheProbeNotFromTheRoute) {
+  const Scenario sc = parseScenario(test::scenarioHead("bumps") + "    - trail: {length: 6, roughness: 0.1, wavelength: 0.8}\n", "bumps.yaml");
+  const World w(sc, kRobot);
+  const TerrainProbe probe(w.model(), w.data());
+  const Route& r = w.route();
+  const RouteFollowerOptions o;
+  double largest = 0.0;
+  for (double s = 1.0; s < 2.9; s += 0.05) {
+    // A fresh follower's first command holds the unsmoothed surface: the mean over the hips' windows.
+    RouteFollower follower(r);
+    const Eigen::Vector3d p = r.toWorld(s, 0.0, o.trunk_height);
+    const GaitCommand c = follower.command(1.0, 0.001, p, r.at(s).heading, probe);
+    auto mean = [&](double centre) {
+      double sum = 0.0, route_sum = 0.0;
+      for (int k = 0; k < 9; ++k) {
+        const double u = centre + o.stance_window * (k / 4.0 - 1.0);
+        sum += probedHeight(w, probe, u, 0.0);
+        route_sum += r.at(u).position.z();
+      }
+      EXPECT_NEAR(route_sum, 0.0, 1e-12);  // a level trail's route is flat
+      return sum / 9.0;
+    };
+    const double front = mean(s + o.hip_distance), hind = mean(s - o.hip_distance);
+    const double raise = o.slope_raise * std::min(1.0, std::abs(front - hind) / (2.0 * o.hip_distance) /
+                                                           std::tan(29.0 * std::numbers::pi / 180.0));
+    EXPECT_NEAR(c.height, 0.5 * (front + hind) + o.trunk_height + raise, 1e-3) << "s " << s;
+    EXPECT_NEAR(c.pitch, -std::atan((front - hind) / (2.0 * o.hip_distance)), 1e-3) << "s " << s;
+    largest = std::max(largest, std::abs(c.height - o.trunk_height));
+  }
+  EXPECT_GT(largest, 0.02);  // the bumps are seen
 }
 
 TEST(World, OpenRisersLeaveTheGapsBetweenTreadsOpen) {
