@@ -6,6 +6,7 @@ add_library(coral_sim
   actors.cpp
   world.cpp
   terrain_probe.cpp
+  foothold_spot.cpp
   gait_controller.cpp
   route_follower.cpp
   foot_contacts.cpp

@@ -104,89 +104,6 @@ bool GaitController::footTouching(const mjData* data, const Leg& leg) const {
   return false;
 }
 
-// Moves a foothold along the walking direction until it sits well inside a tread: a round foot on a
-// tread's nose rolls off, and a shank that leans over a riser hits its nose. A riser rising ahead of the
-// foot must be `riser_margin` away (climbing, the shank leans over it late in stance), one rising behind
-// it `riser_behind_margin` (descending, the knee is behind and above the foot); a drop either side only
-// `edge_margin` (the foot's radius plus a little). Of the clear spots, the one nearest `prefer` (m along
-// `along`); when the tread is too short for the margins, the spot that breaks them least (each edge's
-// distance over its margin, worst edge first: the tread's centre when the margins are alike), marked unclear.
-GaitController::Spot GaitController::clearSpot(const TerrainProbe& probe, Eigen::Vector2d xy,
-                                               const Eigen::Vector2d& along, double from_z, double prefer) const {
-  constexpr double kSpacing = 0.01;        // m between terrain samples
-  constexpr double kJump = 0.75 * kSpacing; // m between neighbouring samples: steeper than 37 deg, an edge
-  constexpr int kHalf = 34;                // samples each side: the window covers shifts and margins
-  constexpr int kMaxShift = 17;            // samples: a foothold moves at most half a 0.34 m tread
-  constexpr double kSide = 0.05;           // m either side of the line where an edge's angle is measured
-  constexpr int kSearch = 9;               // samples either way: edges up to 60 degrees off square
-  std::array<double, 2 * kHalf + 1> h{};
-  for (int k = -kHalf; k <= kHalf; ++k) {
-    const Eigen::Vector2d p = xy + along * (k * kSpacing);
-    h[k + kHalf] = probe.height(p.x(), p.y(), from_z, 0.0);
-  }
-  // Edges between samples k-1 and k: +1 a rise toward +along, -1 a drop, 0 none.
-  std::array<int, 2 * kHalf + 1> edge{};
-  for (int k = 1; k <= 2 * kHalf; ++k) edge[k] = h[k] - h[k - 1] > kJump ? 1 : h[k] - h[k - 1] < -kJump ? -1 : 0;
-  // An edge crossed at an angle (in a turn onto a flight) is nearer than its distance along the walking
-  // direction: each edge is found again on lines kSide to either side, and its distances are scaled by the
-  // cosine of its angle to the walking direction's normal.
-  std::array<double, 2 * kHalf + 1> across{};
-  const Eigen::Vector2d side(-along.y(), along.x());
-  for (int k = 1; k <= 2 * kHalf; ++k) {
-    across[k] = 1.0;
-    if (edge[k] == 0) continue;
-    std::array<double, 2> at{};
-    bool found = true;
-    for (int s = 0; s < 2 && found; ++s) {
-      const Eigen::Vector2d line = xy + (s == 0 ? kSide : -kSide) * side;
-      found = false;
-      double previous = 0.0;
-      for (int j = std::max(0, k - kSearch - 1); j <= std::min(2 * kHalf, k + kSearch); ++j) {
-        const Eigen::Vector2d p = line + along * (j * kSpacing);
-        const double z = probe.height(p.x(), p.y(), from_z, 0.0);
-        const double step = z - previous;
-        previous = z;
-        if (j == std::max(0, k - kSearch - 1) || edge[k] * step <= kJump) continue;
-        if (!found || std::abs(j - k) < std::abs(at[s] - k)) at[s] = j;
-        found = true;
-      }
-    }
-    if (found) across[k] = 1.0 / std::hypot(1.0, (at[0] - at[1]) * kSpacing / (2.0 * kSide));
-  }
-  // How well sample c keeps the margins: the least of (distance to an edge / its margin) over the edges
-  // near it; >= 1 keeps them all.
-  auto keeps = [&](int c) {
-    double worst = std::numeric_limits<double>::infinity();
-    for (int k = 1; k <= 2 * kHalf; ++k) {
-      if (edge[k] == 0) continue;
-      const bool ahead = k > c;
-      const double distance = (ahead ? k - c - 0.5 : c - k + 0.5) * kSpacing * across[k];
-      const bool riser = (edge[k] > 0) == ahead;  // the ground rises from the foot toward the edge
-      const double margin = !riser  ? options_.edge_margin
-                            : ahead ? options_.riser_margin
-                                    : options_.riser_behind_margin;
-      worst = std::min(worst, distance / margin);
-    }
-    return worst;
-  };
-  Spot best{0.0, false};
-  double best_distance = std::numeric_limits<double>::infinity(), best_keep = -1.0;
-  const int preferred = kHalf + std::clamp(static_cast<int>(std::lround(prefer / kSpacing)), -kMaxShift, kMaxShift);
-  for (int k = -kMaxShift; k <= kMaxShift; ++k) {
-    // A spot ahead of and higher than the preferred one counts its rise as distance too: a foot set on a
-    // tread above and ahead of the one under its hip folds the leg, and the knee drops behind the tread's
-    // nose with the shank across it.
-    const double shift = k * kSpacing;
-    const double rise = shift > prefer ? std::max(0.0, h[kHalf + k] - h[preferred]) : 0.0;
-    const double distance = std::abs(shift - prefer) + rise + 1e-6 * std::abs(shift);
-    const double keep = std::min(1.0, keeps(kHalf + k));
-    // Clear spots first, the nearest to the preferred one; else the one that keeps the margins best.
-    if (keep > best_keep + 1e-9 || (keep >= best_keep - 1e-9 && distance < best_distance))
-      best = {shift, keep >= 1.0}, best_distance = distance, best_keep = keep;
-  }
-  return best;
-}
-
 // Height of the swing bump: the least that keeps the foot `swing_clearance` over the terrain along its way
 // (tapered to zero at lift-off and touchdown), so a step down is not first climbed and a step up is cleared.
 double GaitController::swingLift(const TerrainProbe& probe, const Leg& leg, double from_z, double foot_radius) const {
@@ -227,7 +144,7 @@ Eigen::Vector3d GaitController::planFoothold(const mjData* data, Leg& leg, const
   const double from_z = trunk.z() + 1.0;
   const Eigen::Vector2d along(std::cos(command.yaw), std::sin(command.yaw));
   const double prefer = leg.planned ? (leg.target - foothold).head<2>().dot(along) : 0.0;
-  const Spot spot = clearSpot(probe, foothold.head<2>(), along, from_z, prefer);
+  const FootholdSpot spot = clearFootholdSpot(probe, foothold.head<2>(), along, from_z, prefer, options_.margins);
   leg.unclear = !spot.clear;
   foothold.head<2>() += along * spot.shift;
   const double foot_radius = model_->geom_size[3 * leg.foot_geom];

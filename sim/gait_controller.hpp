@@ -16,6 +16,7 @@
 #include <array>
 #include <vector>
 
+#include "sim/foothold_spot.hpp"
 #include "sim/terrain_probe.hpp"
 
 namespace coral::sim {
@@ -42,9 +43,7 @@ struct GaitOptions {
   // only horizontal authority the trot hardly needs (it accelerates at 0.6 m/s^2, 0.06 g).
   double friction = 0.3;
   double min_normal_force = 5.0;  // N, keeps stance feet loaded
-  double edge_margin = 0.07;      // m, footholds keep this far from a drop (foot radius + margin)
-  double riser_margin = 0.11;         // m, and this far from a riser rising ahead (the shank leans over it)
-  double riser_behind_margin = 0.16;  // m, and from one rising behind (descending, the knee trails high)
+  FootholdMargins margins;        // footholds keep off step edges by these (sim/foothold_spot.hpp)
   // Trunk PD gains (accelerations per unit error).
   double kp_height = 250.0, kd_height = 30.0;
   double kp_attitude = 250.0, kd_attitude = 25.0;
@@ -94,11 +93,6 @@ class GaitController {
     Eigen::Vector3d com, p, v, omega;
     Eigen::Matrix3d r_wb;
   };
-  // A foothold's shift along the walking direction, and whether it keeps every edge margin.
-  struct Spot {
-    double shift = 0.0;
-    bool clear = true;
-  };
 
   TrunkState trunkState(const mjData* data) const;
   void updateSchedule(const mjData* data, const GaitCommand& command);
@@ -121,8 +115,6 @@ class GaitController {
   Eigen::Vector3d planFoothold(const mjData* data, Leg& leg, const GaitCommand& command, double time_to_touchdown,
                                const TerrainProbe& probe) const;
   double swingLift(const TerrainProbe& probe, const Leg& leg, double from_z, double foot_radius) const;
-  Spot clearSpot(const TerrainProbe& probe, Eigen::Vector2d xy, const Eigen::Vector2d& along, double from_z,
-                 double prefer) const;
 
   const mjModel* model_;
   GaitOptions options_;

@@ -247,8 +247,8 @@ INSTANTIATE_TEST_SUITE_P(Pieces, TerrainPieces,
                          pieceName);
 // Walked without a fall, but with shank contacts over 0.1 % of the steps: down open risers a shank catches a
 // tread's open back edge; down the 180-degree landing's flights a shank touches a nosing (0.77-1.81 % with
-// seeds 1-5); up the 90-degree landing, with seeds 1 and 2, a hind shank lies across the top tread's nose
-// (0.24 % and 0.39 %: the hind foot is set well onto the top while the trunk slows to its stop).
+// seeds 1-5); up the 90-degree landing a front shank touches the first riser after the turn (0.11-0.20 %:
+// the foot keeps its margin along the walking direction, which crosses that riser at an angle).
 INSTANTIATE_TEST_SUITE_P(DISABLED_PiecesBeyondTheGait, TerrainPieces,
                          ::testing::Values("open_risers_down", "landing_180", "landing_90"), pieceName);
 

@@ -1,0 +1,56 @@
+#include "sim/foothold_spot.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace coral::sim {
+
+FootholdSpot clearFootholdSpot(const TerrainProbe& probe, const Eigen::Vector2d& xy, const Eigen::Vector2d& along,
+                               double from_z, double prefer, const FootholdMargins& margins) {
+  constexpr double kSpacing = 0.01;        // m between terrain samples
+  constexpr double kJump = 0.75 * kSpacing; // m between neighbouring samples: steeper than 37 deg, an edge
+  constexpr int kHalf = 34;                // samples each side: the window covers shifts and margins
+  constexpr int kMaxShift = 17;            // samples: a foothold moves at most half a 0.34 m tread
+  std::array<double, 2 * kHalf + 1> h{};
+  for (int k = -kHalf; k <= kHalf; ++k) {
+    const Eigen::Vector2d p = xy + along * (k * kSpacing);
+    h[k + kHalf] = probe.height(p.x(), p.y(), from_z, 0.0);
+  }
+  // Edges between samples k-1 and k: +1 a rise toward +along, -1 a drop, 0 none.
+  std::array<int, 2 * kHalf + 1> edge{};
+  for (int k = 1; k <= 2 * kHalf; ++k) edge[k] = h[k] - h[k - 1] > kJump ? 1 : h[k] - h[k - 1] < -kJump ? -1 : 0;
+  // How well sample c keeps the margins: the least of (distance to an edge / its margin) over the edges
+  // near it; >= 1 keeps them all.
+  auto keeps = [&](int c) {
+    double worst = std::numeric_limits<double>::infinity();
+    for (int k = 1; k <= 2 * kHalf; ++k) {
+      if (edge[k] == 0) continue;
+      const bool ahead = k > c;
+      const double distance = (ahead ? k - c - 0.5 : c - k + 0.5) * kSpacing;
+      const bool riser = (edge[k] > 0) == ahead;  // the ground rises from the foot toward the edge
+      const double margin = !riser ? margins.edge : ahead ? margins.riser_ahead : margins.riser_behind;
+      worst = std::min(worst, distance / margin);
+    }
+    return worst;
+  };
+  FootholdSpot best{0.0, false};
+  double best_distance = std::numeric_limits<double>::infinity(), best_keep = -1.0;
+  const int preferred = kHalf + std::clamp(static_cast<int>(std::lround(prefer / kSpacing)), -kMaxShift, kMaxShift);
+  for (int k = -kMaxShift; k <= kMaxShift; ++k) {
+    // A spot ahead of and higher than the preferred one counts its rise as distance too: a foot set on a
+    // tread above and ahead of the one under its hip folds the leg, and the knee drops behind the tread's
+    // nose with the shank across it.
+    const double shift = k * kSpacing;
+    const double rise = shift > prefer ? std::max(0.0, h[kHalf + k] - h[preferred]) : 0.0;
+    const double distance = std::abs(shift - prefer) + rise + 1e-6 * std::abs(shift);
+    const double keep = std::min(1.0, keeps(kHalf + k));
+    // Clear spots first, the nearest to the preferred one; else the one that keeps the margins best.
+    if (keep > best_keep + 1e-9 || (keep >= best_keep - 1e-9 && distance < best_distance))
+      best = {shift, keep >= 1.0}, best_distance = distance, best_keep = keep;
+  }
+  return best;
+}
+
+}  // namespace coral::sim
