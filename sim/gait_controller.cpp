@@ -141,7 +141,7 @@ Eigen::Vector3d GaitController::planFoothold(const mjData* data, Leg& leg, const
   // Raibert: touch down half a stance ahead of the hip, plus a correction for the velocity error.
   const double stance_time = options_.duty * options_.period;
   Eigen::Vector3d foothold = hip_td + v_cmd * (0.5 * stance_time) + options_.raibert_gain * (v - v_cmd);
-  const double from_z = trunk.z() + 1.0;
+  const double from_z = trunk.z() + kProbeStartAboveTrunk;
   const Eigen::Vector2d along(std::cos(command.yaw), std::sin(command.yaw));
   const double prefer = leg.planned ? (leg.target - foothold).head<2>().dot(along) : 0.0;
   const FootholdSpot spot = clearFootholdSpot(probe, foothold.head<2>(), along, from_z, prefer, options_.margins);
@@ -287,7 +287,7 @@ Eigen::Vector3d GaitController::swingTorques(const mjData* data, Leg& leg, const
   if (t >= leg.next_plan && tau_s < 0.75) {
     leg.target = planFoothold(data, leg, command, (1.0 - tau_s) * swing_time, probe);
     leg.planned = true;
-    leg.lift = swingLift(probe, leg, trunk_z + 1.0, model_->geom_size[3 * leg.foot_geom]);
+    leg.lift = swingLift(probe, leg, trunk_z + kProbeStartAboveTrunk, model_->geom_size[3 * leg.foot_geom]);
     leg.next_plan = t + options_.replan_period;  // footholds follow the trunk's velocity
   }
   const SwingProfile profile = swingProfile(tau_s);

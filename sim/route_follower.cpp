@@ -15,15 +15,15 @@ RouteFollower::RouteFollower(const Route& route, RouteFollowerOptions options)
       options_(options),
       surface_(static_cast<std::size_t>(std::ceil(route.length() / options.map_spacing)) + 2, std::nan("")) {}
 
-// The surface at arc length s, linear between the map's points. Rays start at from_z; where one hits
-// nothing (past the world's edge) the surface is taken as the trunk's height allows.
-double RouteFollower::surface(double s, const TerrainProbe& probe, double from_z) {
+// The surface at arc length s, linear between the map's points, probed from above the trunk at trunk_z;
+// where a ray hits nothing (past the world's edge) the surface is taken as the trunk's height allows.
+double RouteFollower::surface(double s, const TerrainProbe& probe, double trunk_z) {
   const double x = std::clamp(s, 0.0, route_.length()) / options_.map_spacing;
   const std::size_t k = static_cast<std::size_t>(x);
   auto probed = [&](std::size_t i) {
     if (std::isnan(surface_[i])) {
       const Eigen::Vector3d q = route_.toWorld(static_cast<double>(i) * options_.map_spacing, 0.0);
-      surface_[i] = probe.height(q.x(), q.y(), from_z, from_z - 1.0 - options_.trunk_height);
+      surface_[i] = probe.height(q.x(), q.y(), trunk_z + kProbeStartAboveTrunk, trunk_z - options_.trunk_height);
     }
     return surface_[i];
   };
@@ -40,13 +40,12 @@ GaitCommand RouteFollower::command(double t, double dt, const Eigen::Vector3d& p
 
   // Surface under the hips: the mean centre-line height over each pair of hips' stance region, front and
   // hind; the trunk's height and pitch follow the line through them, so the legs reach the treads they
-  // will stand on (a fit around the trunk's centre lags at the top and the bottom of a flight). The rays
-  // start 1 m over the trunk, as the gait controller's do.
+  // will stand on (a fit around the trunk's centre lags at the top and the bottom of a flight).
   auto meanHeight = [&](double centre) {
     constexpr int kSamples = 9;
     double sum = 0.0;
     for (int k = 0; k < kSamples; ++k)
-      sum += surface(centre + options_.stance_window * (2.0 * k / (kSamples - 1) - 1.0), probe, p.z() + 1.0);
+      sum += surface(centre + options_.stance_window * (2.0 * k / (kSamples - 1) - 1.0), probe, p.z());
     return sum / kSamples;
   };
   const double front = meanHeight(s_ + options_.hip_distance), hind = meanHeight(s_ - options_.hip_distance);

@@ -55,7 +55,7 @@ class RouteFollower {
   // static, so each centre-line point is probed once, as a map built from perception would hold it
   // (18 rays a step, a height field's among them, cost a tenth of the physics).
   std::vector<double> surface_;
-  double surface(double s, const TerrainProbe& probe, double from_z);
+  double surface(double s, const TerrainProbe& probe, double trunk_z);
   bool initialised_ = false, finished_ = false;
 };
 

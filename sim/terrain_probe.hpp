@@ -10,6 +10,9 @@
 
 namespace coral::sim {
 
+// m above the trunk where the walking code's probe rays start: over anything a leg can reach.
+inline constexpr double kProbeStartAboveTrunk = 1.0;
+
 class TerrainProbe {
  public:
   TerrainProbe(const mjModel* model, const mjData* data);
