@@ -7,6 +7,7 @@ add_library(coral_sim
   world.cpp
   terrain_probe.cpp
   foothold_spot.cpp
+  shank_clearance.cpp
   gait_controller.cpp
   route_follower.cpp
   foot_contacts.cpp

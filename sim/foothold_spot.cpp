@@ -8,16 +8,20 @@
 namespace coral::sim {
 
 FootholdSpot clearFootholdSpot(const TerrainProbe& probe, const Eigen::Vector2d& xy, const Eigen::Vector2d& along,
-                               double from_z, double prefer, const FootholdMargins& margins) {
+                               double from_z, double prefer, const FootholdMargins& margins,
+                               const std::optional<LegOverFoothold>& leg) {
   constexpr double kSpacing = 0.01;        // m between terrain samples
   constexpr double kJump = 0.75 * kSpacing; // m between neighbouring samples: steeper than 37 deg, an edge
   constexpr int kHalf = 34;                // samples each side: the window covers shifts and margins
   constexpr int kMaxShift = 17;            // samples: a foothold moves at most half a 0.34 m tread
-  std::array<double, 2 * kHalf + 1> h{};
-  for (int k = -kHalf; k <= kHalf; ++k) {
+  constexpr int kShankBack = kMaxShift + 34;  // samples behind for a shank: the knee is within 0.34 m of the foot
+  const int back = leg ? kShankBack : 0;   // samples behind the window (for the shank), h[-back .. 0)
+  std::array<double, kShankBack + 2 * kHalf + 1> samples{};
+  for (int k = -kHalf - back; k <= kHalf; ++k) {
     const Eigen::Vector2d p = xy + along * (k * kSpacing);
-    h[k + kHalf] = probe.height(p.x(), p.y(), from_z, 0.0);
+    samples[k + back + kHalf] = probe.height(p.x(), p.y(), from_z, 0.0);
   }
+  const double* h = samples.data() + back;  // h[k + kHalf]: the sample k spacings along from xy
   // Edges between samples k-1 and k: +1 a rise toward +along, -1 a drop, 0 none.
   std::array<int, 2 * kHalf + 1> edge{};
   for (int k = 1; k <= 2 * kHalf; ++k) edge[k] = h[k] - h[k - 1] > kJump ? 1 : h[k] - h[k - 1] < -kJump ? -1 : 0;
@@ -35,6 +39,23 @@ FootholdSpot clearFootholdSpot(const TerrainProbe& probe, const Eigen::Vector2d&
     }
     return worst;
   };
+  // With the leg: how well sample c lets the shank clear the terrain at both ends of the stance (>= 1 clear).
+  std::array<SagittalPoint, kShankBack + 2 * kHalf + 1> profile;
+  for (int k = -kHalf - back; k <= kHalf; ++k) profile[k + kHalf + back] = {k * kSpacing, h[k + kHalf]};
+  const std::span<const SagittalPoint> ground(profile.data(), static_cast<std::size_t>(back + 2 * kHalf + 1));
+  auto shankKeeps = [&](int c) {
+    if (!leg) return 1.0;
+    const SagittalPoint foot((c - kHalf) * kSpacing, h[c] + leg->foot_radius);
+    auto sagittal = [&](const Eigen::Vector3d& p) { return SagittalPoint((p.head<2>() - xy).dot(along), p.z()); };
+    const SagittalPoint hip_td = sagittal(leg->hip_at_touchdown), hip_lo = sagittal(leg->hip_at_lift_off);
+    double clearance = shankClearance(hip_td, foot, leg->links, ground);
+    for (const double w : {0.5, 1.0}) {  // the middle and the end of the stance, the foot rolled on
+      const SagittalPoint hip = hip_td + w * (hip_lo - hip_td);
+      clearance = std::min(clearance, shankClearance(hip, rolledFoot(hip_td, hip, foot, leg->foot_radius, leg->links),
+                                                     leg->links, ground));
+    }
+    return clearance / margins.shank;
+  };
   FootholdSpot best{0.0, false};
   double best_distance = std::numeric_limits<double>::infinity(), best_keep = -1.0;
   const int preferred = kHalf + std::clamp(static_cast<int>(std::lround(prefer / kSpacing)), -kMaxShift, kMaxShift);
@@ -45,7 +66,7 @@ FootholdSpot clearFootholdSpot(const TerrainProbe& probe, const Eigen::Vector2d&
     const double shift = k * kSpacing;
     const double rise = shift > prefer ? std::max(0.0, h[kHalf + k] - h[preferred]) : 0.0;
     const double distance = std::abs(shift - prefer) + rise + 1e-6 * std::abs(shift);
-    const double keep = std::min(1.0, keeps(kHalf + k));
+    const double keep = std::min({1.0, keeps(kHalf + k), shankKeeps(kHalf + k)});
     // Clear spots first, the nearest to the preferred one; else the one that keeps the margins best.
     if (keep > best_keep + 1e-9 || (keep >= best_keep - 1e-9 && distance < best_distance))
       best = {shift, keep >= 1.0}, best_distance = distance, best_keep = keep;

@@ -6,7 +6,9 @@
 // only `edge` (the foot's radius plus a little). Distances are along the walking direction (an edge crossed
 // at an angle, out of a turn onto a flight, is nearer than that).
 #include <Eigen/Core>
+#include <optional>
 
+#include "sim/shank_clearance.hpp"
 #include "sim/terrain_probe.hpp"
 
 namespace coral::sim {
@@ -15,6 +17,17 @@ struct FootholdMargins {
   double edge = 0.07;          // m from a drop either side (the foot's 0.04 m radius plus a little)
   double riser_ahead = 0.11;   // m from a riser rising ahead of the foot (the shank leans over it)
   double riser_behind = 0.16;  // m from a riser rising behind it (descending, the knee trails high)
+  double shank = 0.02;         // m the shank's capsule keeps above the terrain at touchdown and at lift-off
+};
+
+// The leg whose foothold is sought, as the trot predicts it: where its hip pitch joint will be when the foot
+// touches down and when it lifts off again, and its links. With it, a spot must also let the shank clear
+// the terrain (sim/shank_clearance) at both ends of the stance.
+struct LegOverFoothold {
+  Eigen::Vector3d hip_at_touchdown = Eigen::Vector3d::Zero();
+  Eigen::Vector3d hip_at_lift_off = Eigen::Vector3d::Zero();
+  LegLinks links;
+  double foot_radius = 0.04;  // m, the foot's centre is this over the ground
 };
 
 // A foothold's shift along the walking direction, and whether it keeps every margin.
@@ -28,8 +41,10 @@ struct FootholdSpot {
 // plan of the same swing put it), a spot ahead of and higher than that one counting its rise as distance
 // too (a foot set on a tread above and ahead of the one under its hip folds the leg, and the knee drops
 // behind the tread's nose with the shank across it). When the tread is too short for the margins, the spot
-// that breaks them least (each edge's distance over its margin, worst edge first), marked unclear.
+// that breaks them least (each edge's distance over its margin, worst edge first), marked unclear. With
+// `leg`, a spot clear of the margins must also leave its shank `margins.shank` over the terrain.
 FootholdSpot clearFootholdSpot(const TerrainProbe& probe, const Eigen::Vector2d& xy, const Eigen::Vector2d& along,
-                               double from_z, double prefer, const FootholdMargins& margins = {});
+                               double from_z, double prefer, const FootholdMargins& margins = {},
+                               const std::optional<LegOverFoothold>& leg = std::nullopt);
 
 }  // namespace coral::sim

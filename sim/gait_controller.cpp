@@ -74,6 +74,12 @@ GaitController::GaitController(const mjModel* model, GaitOptions options)
       leg.actuator[j] = requireId(model, mjOBJ_ACTUATOR, joints[j]);
     }
     leg.phase_offset = kTrotOffsets[i];
+    const int shank_body = requireId(model, mjOBJ_BODY, n + "_shank");
+    const int shank_geom = requireId(model, mjOBJ_GEOM, n + "_shank");
+    leg.links.thigh = Eigen::Map<const Eigen::Vector3d>(model->body_pos + 3 * shank_body).norm();
+    leg.links.shank = Eigen::Map<const Eigen::Vector3d>(model->site_pos + 3 * leg.foot_site).norm();
+    leg.links.shank_capsule = 2.0 * model->geom_size[3 * shank_geom + 1];  // a capsule's size: radius, half-length
+    leg.links.shank_radius = model->geom_size[3 * shank_geom];
   }
   mass_ = model->body_subtreemass[trunk_body_];
 
@@ -144,10 +150,14 @@ Eigen::Vector3d GaitController::planFoothold(const mjData* data, Leg& leg, const
   const double from_z = trunk.z() + kProbeStartAboveTrunk;
   const Eigen::Vector2d along(std::cos(command.yaw), std::sin(command.yaw));
   const double prefer = leg.planned ? (leg.target - foothold).head<2>().dot(along) : 0.0;
-  const FootholdSpot spot = clearFootholdSpot(probe, foothold.head<2>(), along, from_z, prefer, options_.margins);
+  // The hip's height follows the commanded climb; over the stance it moves on at the commanded velocity.
+  const double foot_radius = model_->geom_size[3 * leg.foot_geom];
+  LegOverFoothold over{hip_td, hip_td + v_cmd * stance_time, leg.links, foot_radius};
+  over.hip_at_touchdown.z() += command.climb_rate * time_to_touchdown;
+  over.hip_at_lift_off.z() = over.hip_at_touchdown.z() + command.climb_rate * stance_time;
+  const FootholdSpot spot = clearFootholdSpot(probe, foothold.head<2>(), along, from_z, prefer, options_.margins, over);
   leg.unclear = !spot.clear;
   foothold.head<2>() += along * spot.shift;
-  const double foot_radius = model_->geom_size[3 * leg.foot_geom];
   foothold.z() = probe.height(foothold.x(), foothold.y(), from_z, trunk.z() - 0.5) + foot_radius;
   return foothold;
 }

@@ -76,6 +76,7 @@ class GaitController {
     int foot_site = -1, foot_geom = -1, hip_body = -1;
     std::array<int, 3> dof{};       // dof addresses of hip_x, hip_y, knee
     std::array<int, 3> actuator{};  // actuator ids of the same joints
+    LegLinks links;                 // the leg's links as the model builds them
     double phase_offset = 0.0;
     bool stance = true;
     double swing_start = 0.0;       // time of lift-off

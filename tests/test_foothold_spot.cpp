@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "common/source_paths.hpp"
 #include "sim/foothold_spot.hpp"
@@ -61,6 +62,29 @@ TEST_F(FootholdSpotOnStairs, ASpotAlreadyOnTheTreadAboveIsKept) {
   const FootholdSpot spot = spotAt({riser - 0.01, 0.0}, {1.0, 0.0}, /*prefer=*/0.09);
   EXPECT_TRUE(spot.clear);
   EXPECT_NEAR(spot.shift, 0.09, 1e-9);
+}
+
+// The first step down the flight (walking -x from its top, whose edge is at x = 1.9), a hind foot whose hip is
+// still 2 cm behind the edge: the margins alone put the foot 16 cm past the edge, where its shank lies across
+// the nose; with the leg's geometry the spot found keeps the shank clear over the stance.
+TEST_F(FootholdSpotOnStairs, AShankAcrossTheNoseBehindRulesASpotOut) {
+  const double top = 1.9, top_z = 4 * kRise;
+  const Eigen::Vector2d xy(top - 0.13, 0.0), along(-1.0, 0.0);
+  const LegOverFoothold leg{{top + 0.02, 0.0, top_z + 0.43}, {top - 0.235, 0.0, top_z + 0.36}, LegLinks{}, 0.04};
+  // The terrain in the leg's plane (a along the walk, from xy), and the shank's clearance with the foot at a spot.
+  std::vector<SagittalPoint> ground;
+  for (int k = -60; k <= 60; ++k) ground.emplace_back(0.01 * k, probe_.height(xy.x() - 0.01 * k, 0.0, 2.0, -1.0));
+  auto clearanceAt = [&](const FootholdSpot& spot) {
+    const SagittalPoint foot(spot.shift, probe_.height(xy.x() - spot.shift, 0.0, 2.0, -1.0) + leg.foot_radius);
+    const SagittalPoint hip(-leg.hip_at_touchdown.x() + xy.x(), leg.hip_at_touchdown.z());
+    return shankClearance(hip, foot, leg.links, ground);
+  };
+  const FootholdSpot by_margins = clearFootholdSpot(probe_, xy, along, 2.0, 0.0, margins_);
+  ASSERT_TRUE(by_margins.clear);
+  EXPECT_LT(clearanceAt(by_margins), margins_.shank);
+  const FootholdSpot by_leg = clearFootholdSpot(probe_, xy, along, 2.0, 0.0, margins_, leg);
+  EXPECT_TRUE(by_leg.clear);
+  EXPECT_GE(clearanceAt(by_leg), margins_.shank);
 }
 
 // Far from any edge nothing moves, at any heading.
