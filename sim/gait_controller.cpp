@@ -173,7 +173,7 @@ GaitController::TrunkState GaitController::trunkState(const mjData* data) const 
 }
 
 // Gait schedule: start trotting on a walk command; stop only in a four-foot phase.
-void GaitController::updateSchedule(const mjData* data, const GaitCommand& command) {
+void GaitController::updateSchedule(const mjData* data, const GaitCommand& command, const TerrainProbe& probe) {
   const double t = data->time;
   if (command.walk && standing_) {
     standing_ = false;
@@ -209,7 +209,12 @@ void GaitController::updateSchedule(const mjData* data, const GaitCommand& comma
         leg.touched = true;
       leg.stance = leg.touched || !(scheduled_swing || late);
     }
-    if (leg.stance && !was_stance && leg.planned && leg.unclear) ++unclear_touchdowns_;
+    if (leg.stance && !was_stance) {
+      if (leg.planned && leg.unclear) ++unclear_touchdowns_;
+      const mjtNum* foot = data->site_xpos + 3 * leg.foot_site;
+      leg.ground_normal = probe.normal(foot[0], foot[1], data->xpos[3 * trunk_body_ + 2] + kProbeStartAboveTrunk,
+                                       options_.normal_spacing);
+    }
     stance_count += leg.stance;
   }
   if (!command.walk && !standing_ && stance_count == kLegs) {
@@ -279,9 +284,14 @@ GaitController::LegKinematics GaitController::legKinematics(const mjData* data, 
 // A stance leg pushes with the ground reaction `force` turned around (tau = -J^T f), within the friction cone.
 Eigen::Vector3d GaitController::stanceTorques(const mjData* data, const Leg& leg, Eigen::Vector3d force,
                                               const LegKinematics& kin) const {
-  force.z() = std::max(force.z(), options_.min_normal_force);
-  const double tangential = force.head<2>().norm();
-  if (tangential > options_.friction * force.z()) force.head<2>() *= options_.friction * force.z() / tangential;
+  const Eigen::Vector3d& n = leg.ground_normal;
+  const double normal = std::max(force.dot(n), options_.min_normal_force);
+  Eigen::Vector3d tangential = force - force.dot(n) * n;
+  const double along = tangential.norm();
+  const double slope = std::sqrt(std::max(0.0, 1.0 - n.z() * n.z())) / n.z();  // tan of the ground's tilt
+  const double friction = std::max(options_.friction, slope + options_.friction_over_slope);
+  if (along > friction * normal) tangential *= friction * normal / along;
+  force = normal * n + tangential;
   Eigen::Vector3d tau = -kin.jacobian.transpose() * force;
   for (int j = 0; j < 3; ++j) tau(j) += data->qfrc_bias[leg.dof[j]];
   return tau;
@@ -321,7 +331,7 @@ Eigen::Vector3d GaitController::swingTorques(const mjData* data, Leg& leg, const
 void GaitController::compute(const mjData* data, const GaitCommand& command, const TerrainProbe& probe, mjtNum* ctrl) {
   const mjModel* m = model_;
   const TrunkState trunk = trunkState(data);
-  updateSchedule(data, command);
+  updateSchedule(data, command, probe);
   const Eigen::VectorXd forces = distributeWrench(data, trunk.com, trunkWrench(trunk, command));
   mju_zero(ctrl, m->nu);
   int k = 0;  // stance legs so far: their forces come in leg order

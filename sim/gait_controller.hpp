@@ -37,12 +37,17 @@ struct GaitOptions {
   double duty = 0.6;              // stance share of a cycle: a walking trot with short 4-foot phases
   double swing_clearance = 0.09;  // m, swing foot over the terrain along its way (mid-swing)
   double shank_trail = 0.12;      // m behind the swing foot whose terrain the trailing shank must clear
-  // Friction coefficient ASSUMED when clipping stance forces to the cone (world vertical axis: treads are
-  // level, and on a slope the weight is carried vertically anyway); the robot does not know the true one.
+  // Friction coefficient ASSUMED when clipping stance forces to the cone about the ground's normal (from the
+  // terrain map at touchdown); the robot does not know the true one.
   // 0.3, a design value: the lowest the robot is rated for on stairs (issue 13). On better ground it costs
   // only horizontal authority the trot hardly needs (it accelerates at 0.6 m/s^2, 0.06 g).
   double friction = 0.3;
+  // On a slope of angle theta the cone's coefficient is at least tan(theta) plus this: a foot standing there
+  // without sliding has that much friction already, and the trot's own horizontal forces need a little more
+  // (it accelerates at 0.6 m/s^2, 0.06 g, and its velocity loop pushes about as hard).
+  double friction_over_slope = 0.1;
   double min_normal_force = 5.0;  // N, keeps stance feet loaded
+  double normal_spacing = 0.05;   // m either side of a foot where the map's heights give its ground's normal
   FootholdMargins margins;        // footholds keep off step edges by these (sim/foothold_spot.hpp)
   // Trunk PD gains (accelerations per unit error).
   double kp_height = 250.0, kd_height = 30.0;
@@ -77,6 +82,7 @@ class GaitController {
     std::array<int, 3> dof{};       // dof addresses of hip_x, hip_y, knee
     std::array<int, 3> actuator{};  // actuator ids of the same joints
     LegLinks links;                 // the leg's links as the model builds them
+    Eigen::Vector3d ground_normal = Eigen::Vector3d::UnitZ();  // the terrain map's normal under the stance foot
     double phase_offset = 0.0;
     bool stance = true;
     double swing_start = 0.0;       // time of lift-off
@@ -96,7 +102,7 @@ class GaitController {
   };
 
   TrunkState trunkState(const mjData* data) const;
-  void updateSchedule(const mjData* data, const GaitCommand& command);
+  void updateSchedule(const mjData* data, const GaitCommand& command, const TerrainProbe& probe);
   Eigen::Matrix<double, 6, 1> trunkWrench(const TrunkState& trunk, const GaitCommand& command);
   // Ground reaction forces on the stance feet (3 per stance leg, in leg order) that best make `wrench`.
   Eigen::VectorXd distributeWrench(const mjData* data, const Eigen::Vector3d& com,

@@ -1,5 +1,8 @@
 #include "sim/terrain_probe.hpp"
 
+#include <Eigen/Geometry>
+#include <cmath>
+
 #include "sim/geom_groups.hpp"
 
 namespace coral::sim {
@@ -31,6 +34,17 @@ double TerrainProbe::height(double x, double y, double from_z, double fallback) 
     if (dist >= 0.0 && (nearest < 0.0 || dist < nearest)) nearest = dist;
   }
   return nearest < 0.0 ? fallback : from_z - nearest;
+}
+
+Eigen::Vector3d TerrainProbe::normal(double x, double y, double from_z, double spacing) const {
+  const double centre = height(x, y, from_z, 0.0);
+  auto slope = [&](double dx, double dy) {
+    const double ahead = (height(x + dx, y + dy, from_z, centre) - centre) / spacing;
+    const double behind = (centre - height(x - dx, y - dy, from_z, centre)) / spacing;
+    if (ahead * behind <= 0.0) return 0.0;
+    return std::abs(ahead) < std::abs(behind) ? ahead : behind;
+  };
+  return Eigen::Vector3d(-slope(spacing, 0.0), -slope(0.0, spacing), 1.0).normalized();
 }
 
 }  // namespace coral::sim

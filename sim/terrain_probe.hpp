@@ -6,6 +6,7 @@
 // whose footprint covers the point (mj_ray would test every geom of the world, meshes included).
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Core>
 #include <vector>
 
 namespace coral::sim {
@@ -19,6 +20,11 @@ class TerrainProbe {
   // Surface height at (x, y); `from_z` must be above the surface (ceilings are not terrain, so any
   // height above the robot works). Returns `fallback` where the ray hits nothing.
   double height(double x, double y, double from_z, double fallback) const;
+  // The surface's unit normal at (x, y), from heights `spacing` to either side along x and y. Each axis
+  // takes the gentler of its two one-sided slopes, zero where they disagree in sign (a minmod limiter):
+  // a slope or a trail's bump gives its tilt, while a tread whose edge or riser lies within `spacing`
+  // stays level rather than reading the step as a 45-degree incline.
+  Eigen::Vector3d normal(double x, double y, double from_z, double spacing) const;
 
  private:
   struct Footprint {

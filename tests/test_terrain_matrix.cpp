@@ -1,15 +1,19 @@
 // The terrain matrix (issue 13's ranges): short pieces generated from the scenario schema over the range of
 // stairs, slopes, trails and friction the robot must walk, each a separate CTest case (ctest -j2 runs them
-// side by side). Every cell must be walked to its end with each of the seeds kSeeds without a fall (no trunk,
-// hip or thigh contact), with a shank touching in under 0.1 % of the physics steps and the commanded speed
+// side by side). Every cell must be walked to its end with each of the seeds (matrixSeeds) without a fall
+// (no trunk, hip or thigh contact), with a shank touching in under 0.1 % of the physics steps and the commanded speed
 // tracked; each prints a line per seed and its row of the README's "Terrain the robot walks" table (how many
 // seeds walked it cleanly, the worst figures over them, the largest stance-foot slip speed):
 //     build/tests/test_terrain_matrix --gtest_also_run_disabled_tests | grep '^| '
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -74,19 +78,20 @@ const Cell kCells[] = {
     {"trail_10cm", "trail: {length: 6, roughness: 0.1}", 6.0},
     stairCell("stairs_up_r15_t30_mu03", "up", 0.15, 0.30, 8, 0.3),
     {"flat_mu02", "straight: {length: 5}", 5.0, 0.2},
+    {"slope_down_10deg_mu02", ramp(3.0, -10), 3.0, 0.2},
 };
 
 // The cells of issue 13's range it does not make yet with every seed (a fall, shank contacts over 0.1 % of
 // the steps, or both; the README's table has their figures). Disabled, so that CI stays meaningful; run
 // them with
 //     build/tests/test_terrain_matrix --gtest_also_run_disabled_tests --gtest_filter='DISABLED_*'
-// The first three walk with seed 1 but not with all of seeds 1-5: a hind thigh lands on the tread behind
-// (0.17/0.35 down, seed 3), a shank on a nosing (the 16 steps down, seeds 2 and 5), on the slippery downhill
-// the slope's end not reached in time (seed 3) or the speed not tracked (seed 4).
+// The descents touch with a shank on the nose behind the foot: the stance's hip comes out a few centimetres
+// behind and below where the foothold search predicted it, and the 2 cm the shank keeps is used up. Rises of
+// 0.20 m touch climbing too, and fall descending at a 0.25 m run; 10 degrees up at friction 0.2 falls (holding
+// still there already takes 0.18 of the 0.2 the ground gives).
 const Cell kBeyond[] = {
     stairCell("stairs_down_r17_t35", "down", 0.17, 0.35),
     stairCell("flight16_down_r15_t30", "down", 0.15, 0.30, 16),
-    {"slope_down_10deg_mu02", ramp(3.0, -10), 3.0, 0.2},
     stairCell("stairs_up_r20_t25", "up", 0.20, 0.25),
     stairCell("stairs_down_r20_t25", "down", 0.20, 0.25),
     stairCell("stairs_down_r20_t35", "down", 0.20, 0.35),
@@ -98,8 +103,23 @@ const Cell kBeyond[] = {
 
 // Every cell is walked with these seeds: a scenario's seed draws the robot's link length errors
 // (kinematic_calibration) and the realistic profile's other draws, and a gait that walks a cell with one
-// seed and falls with the next does not walk it.
-constexpr int kSeeds[] = {1, 2, 3, 4, 5};
+// seed and falls with the next does not walk it. CORAL_MATRIX_SEEDS (a comma-separated list) walks the
+// matrix with others, to see whether a verdict holds beyond the seeds CI uses:
+//     CORAL_MATRIX_SEEDS=6,7,8,9,10 build/tests/test_terrain_matrix | grep '^| '
+std::vector<std::uint64_t> matrixSeeds() {
+  std::vector<std::uint64_t> seeds;
+  const char* list = std::getenv("CORAL_MATRIX_SEEDS");
+  if (!list) return {1, 2, 3, 4, 5};
+  std::stringstream in(list);
+  for (std::string item; std::getline(in, item, ',');) {
+    std::size_t used = 0;
+    const unsigned long long seed = std::stoull(item, &used);  // throws on a non-number: the test errors
+    if (used != item.size()) throw std::invalid_argument("CORAL_MATRIX_SEEDS: '" + item + "' is not a seed");
+    seeds.push_back(seed);
+  }
+  if (seeds.empty()) throw std::invalid_argument("CORAL_MATRIX_SEEDS lists no seed");
+  return seeds;
+}
 
 Scenario scenarioOf(const Cell& cell) {
   const double route = 3.0 + cell.length;
@@ -157,12 +177,12 @@ void printRow(const std::string& name, const std::vector<RunSummary>& runs) {
   std::cout << row;
 }
 
-// walkAndCheck with each of kSeeds in place of the scenario's own seed, then the README's row.
+// walkAndCheck with each of matrixSeeds() in place of the scenario's own seed, then the README's row.
 void walkEverySeed(Scenario scenario, const std::string& name) {
   std::vector<RunSummary> runs;
-  for (const int seed : kSeeds) {
+  for (const std::uint64_t seed : matrixSeeds()) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    scenario.seed = static_cast<std::uint64_t>(seed);
+    scenario.seed = seed;
     runs.push_back(walkAndCheck(scenario, name));
   }
   printRow(name, runs);
@@ -246,9 +266,9 @@ INSTANTIATE_TEST_SUITE_P(Pieces, TerrainPieces,
                                            "open_risers_up"),
                          pieceName);
 // Walked without a fall, but with shank contacts over 0.1 % of the steps: down open risers a shank catches a
-// tread's open back edge; down the 180-degree landing's flights a shank touches a nosing (0.77-1.81 % with
-// seeds 1-5); up the 90-degree landing a front shank touches the first riser after the turn (0.11-0.20 %:
-// the foot keeps its margin along the walking direction, which crosses that riser at an angle).
+// tread's open back edge; down the 180-degree landing's flights a shank touches a nosing; up the 90-degree
+// landing a front shank touches the first riser after the turn (the foot keeps its margins along the walking
+// direction, which crosses that riser at an angle, and it rolls toward the riser in the turn's stance).
 INSTANTIATE_TEST_SUITE_P(DISABLED_PiecesBeyondTheGait, TerrainPieces,
                          ::testing::Values("open_risers_down", "landing_180", "landing_90"), pieceName);
 

@@ -328,6 +328,30 @@ TEST(World, CrossSlopeTiltsTheSurfaceAcrossTheRouteAndTwistsInAtItsEnds) {
   }
 }
 
+// The map's ground normal under a foot (what the trot's friction cone is taken about): the cross slope's
+// 10 degrees across the route; a tread whose riser or nose lies within the sampling spacing stays level, as
+// does flat ground, exactly.
+TEST(TerrainProbe, TheGroundNormalTiltsWithASlopeAndStaysLevelOnATreadByAnEdge) {
+  const World slope = pieceWorld("cross_slope");
+  const TerrainProbe on_slope(slope.model(), slope.data());
+  const Segment& ramp = slope.scenario().route.segments[1];
+  const Eigen::Vector3d p = slope.route().toWorld(ramp.s0 + 2.0, 0.0);
+  const Eigen::Vector3d n = on_slope.normal(p.x(), p.y(), p.z() + 5.0, 0.05);
+  EXPECT_NEAR(std::acos(n.z()) * 180.0 / std::numbers::pi, 10.0, 0.05);
+  const Eigen::Vector3d left = slope.route().toWorld(ramp.s0 + 2.0, 1.0) - slope.route().toWorld(ramp.s0 + 2.0, 0.0);
+  EXPECT_LT(n.head<2>().dot(left.head<2>()), 0.0);  // it leans away from the higher, left side
+
+  const World stairs(parseScenario(test::scenarioHead("flight") + "    - straight: {length: 2}\n"
+                                   "    - stairs: {direction: up, steps: 3, rise: 0.15, run: 0.30}\n"
+                                   "    - straight: {length: 2}\n", "flight.yaml"),
+                     kRobot);
+  const TerrainProbe on_stairs(stairs.model(), stairs.data());
+  for (const double x : {1.0, 2.03, 2.27, 2.5}) {  // flat; 3 cm past a riser's foot and before a nose; mid-tread
+    const Eigen::Vector3d level = on_stairs.normal(x, 0.1, 3.0, 0.05);
+    EXPECT_EQ(level, Eigen::Vector3d::UnitZ()) << "x " << x << ": " << level.transpose();
+  }
+}
+
 TEST(World, SpiralRampClimbsWithTheRouteAcrossItsWholeWidth) {
   const World w = pieceWorld("spiral_up");
   const TerrainProbe probe(w.model(), w.data());
