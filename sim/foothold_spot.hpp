@@ -17,12 +17,12 @@ struct FootholdMargins {
   double edge = 0.07;          // m from a drop either side (the foot's 0.04 m radius plus a little)
   double riser_ahead = 0.11;   // m from a riser rising ahead of the foot (the shank leans over it)
   double riser_behind = 0.16;  // m from a riser rising behind it (descending, the knee trails high)
-  double shank = 0.02;         // m the shank's capsule keeps above the terrain at touchdown and at lift-off
+  double shank = 0.02;         // m the shank's capsule keeps from the terrain over the stance
 };
 
 // The leg whose foothold is sought, as the trot predicts it: where its hip pitch joint will be when the foot
 // touches down and when it lifts off again, and its links. With it, a spot must also let the shank clear
-// the terrain (sim/shank_clearance) at both ends of the stance.
+// the terrain (sim/shank_clearance) at touchdown, mid-stance and lift-off, the foot rolled on meanwhile.
 struct LegOverFoothold {
   Eigen::Vector3d hip_at_touchdown = Eigen::Vector3d::Zero();
   Eigen::Vector3d hip_at_lift_off = Eigen::Vector3d::Zero();

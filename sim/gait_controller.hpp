@@ -2,10 +2,12 @@
 // A model-based trot that drives the quadruped with joint torques only.
 //
 //   stance legs: a desired trunk wrench (PD on height, attitude and horizontal velocity, plus gravity) is
-//                distributed over the stance feet by regularised least squares, clipped to the friction
-//                cone, and mapped to joint torques by tau = -J^T f (f: ground reaction on the foot);
+//                distributed over the stance feet by regularised least squares, clipped to a friction cone
+//                about the mapped ground's normal, and mapped to joint torques by tau = -J^T f (f: ground
+//                reaction on the foot);
 //   swing legs:  a Cartesian PD in the world frame tracks a swing curve from lift-off to a foothold chosen
-//                by a Raibert-style heuristic, placed on terrain probed under it and moved off step edges.
+//                by a Raibert-style heuristic, placed on terrain probed under it and moved off step edges
+//                to where the leg's shank clears the terrain over the stance.
 //
 // It is part of the simulator, not of what the testbed scores, so it reads the true state from mjData (what
 // a real robot's joint encoders and state estimate give it) and the terrain through the ray probe (what its

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace coral::sim {
 
@@ -35,21 +34,23 @@ SagittalPoint rolledFoot(const SagittalPoint& hip_at_touchdown, const SagittalPo
 }
 
 double shankClearance(const SagittalPoint& hip, const SagittalPoint& foot, const LegLinks& links,
-                      std::span<const SagittalPoint> ground) {
+                      std::span<const SagittalPoint> ground, double cap) {
   const SagittalPoint knee = kneeOf(hip, foot, links);
   const SagittalPoint end = knee + (foot - knee) * (links.shank_capsule / links.shank);
   const SagittalPoint axis = end - knee;
   const double length_sq = std::max(axis.squaredNorm(), 1e-12);
   const double a_lo = std::min(knee.x(), end.x()), a_hi = std::max(knee.x(), end.x());
-  double clearance = std::numeric_limits<double>::infinity();
-  for (const SagittalPoint& p : ground) {
-    if (p.x() < a_lo - links.shank_radius - clearance || p.x() > a_hi + links.shank_radius + clearance) continue;
-    const double w = std::clamp((p - knee).dot(axis) / length_sq, 0.0, 1.0);
-    double distance = (p - (knee + w * axis)).norm() - links.shank_radius;
+  double clearance = cap;
+  // Points further along a than the radius and the clearance so far cannot come nearer.
+  auto p = std::lower_bound(ground.begin(), ground.end(), a_lo - links.shank_radius - cap,
+                            [](const SagittalPoint& q, double a) { return q.x() < a; });
+  for (; p != ground.end() && p->x() <= a_hi + links.shank_radius + clearance; ++p) {
+    const double w = std::clamp((*p - knee).dot(axis) / length_sq, 0.0, 1.0);
+    double distance = (*p - (knee + w * axis)).norm() - links.shank_radius;
     // A profile point over the axis, within its reach along a: the capsule is in the ground.
-    if (p.x() >= a_lo && p.x() <= a_hi && std::abs(axis.x()) > 1e-9) {
-      const double axis_z = knee.y() + axis.y() * (p.x() - knee.x()) / axis.x();
-      if (p.y() > axis_z) distance = -(p.y() - axis_z) - links.shank_radius;
+    if (p->x() >= a_lo && p->x() <= a_hi && std::abs(axis.x()) > 1e-9) {
+      const double axis_z = knee.y() + axis.y() * (p->x() - knee.x()) / axis.x();
+      if (p->y() > axis_z) distance = -(p->y() - axis_z) - links.shank_radius;
     }
     clearance = std::min(clearance, distance);
   }

@@ -33,8 +33,9 @@ SagittalPoint rolledFoot(const SagittalPoint& hip_at_touchdown, const SagittalPo
 
 // The least distance between the shank's capsule (knee to the capsule's end) and the terrain's profile
 // `ground` (its surface points, a ascending, closely spaced: a riser's nose is one of them); negative by the
-// depth when a profile point is above the capsule's axis, the capsule inside the terrain.
+// depth when a profile point is above the capsule's axis, the capsule inside the terrain. A clearance over
+// `cap` comes back as `cap`: only the points within `cap` of the capsule along a are looked at.
 double shankClearance(const SagittalPoint& hip, const SagittalPoint& foot, const LegLinks& links,
-                      std::span<const SagittalPoint> ground);
+                      std::span<const SagittalPoint> ground, double cap = 1.0);
 
 }  // namespace coral::sim

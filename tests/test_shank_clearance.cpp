@@ -38,13 +38,14 @@ TEST(KneeOf, ALegTooShortToReachIsStraight) {
 }
 
 // On level ground, a leg standing under its hip: the capsule's end is lowest, 4 cm up the shank from the
-// foot's centre, which is the foot's radius over the ground.
+// foot's centre, which is the foot's radius over the ground. Asked only whether it clears 2 cm, it says 2 cm.
 TEST(ShankClearance, OnLevelGroundItIsTheCapsulesEndOverTheGround) {
   const SagittalPoint hip(0.0, 0.54), foot(0.0, 0.04);
   const SagittalPoint knee = kneeOf(hip, foot, kLinks);
   const SagittalPoint end = knee + (foot - knee) * (kLinks.shank_capsule / kLinks.shank);
   const std::vector<SagittalPoint> ground = stepBehind(-10.0, 0.0);
   EXPECT_NEAR(shankClearance(hip, foot, kLinks, ground), end.y() - kLinks.shank_radius, 1e-3);
+  EXPECT_DOUBLE_EQ(shankClearance(hip, foot, kLinks, ground, 0.02), 0.02);  // clearer than the cap: the cap
 }
 
 // Stepping down past a nose with the hip still behind it (the first step of a descent, hind leg): the shank
