@@ -44,11 +44,12 @@ FootholdSpot clearFootholdSpot(const TerrainProbe& probe, const Eigen::Vector2d&
   std::array<SagittalPoint, kShankBack + 2 * kHalf + 1> profile;
   for (int k = -kHalf - back; k <= kHalf; ++k) profile[k + kHalf + back] = {k * kSpacing, h[k + kHalf]};
   const std::span<const SagittalPoint> ground(profile.data(), static_cast<std::size_t>(back + 2 * kHalf + 1));
+  auto sagittal = [&](const Eigen::Vector3d& p) { return SagittalPoint((p.head<2>() - xy).dot(along), p.z()); };
+  const SagittalPoint hip_td = leg ? sagittal(leg->hip_at_touchdown) : SagittalPoint::Zero();
+  const SagittalPoint hip_lo = leg ? sagittal(leg->hip_at_lift_off) : SagittalPoint::Zero();
   auto shankKeeps = [&](int c, double floor) {
     if (!leg) return 1.0;
     const SagittalPoint foot((c - kHalf) * kSpacing, h[c] + leg->foot_radius);
-    auto sagittal = [&](const Eigen::Vector3d& p) { return SagittalPoint((p.head<2>() - xy).dot(along), p.z()); };
-    const SagittalPoint hip_td = sagittal(leg->hip_at_touchdown), hip_lo = sagittal(leg->hip_at_lift_off);
     // Clearances of the margin or more all keep it (the search caps keeps at 1): look no further than that.
     double clearance = shankClearance(hip_td, foot, leg->links, ground, margins.shank);
     for (const double w : {0.5, 1.0}) {  // the middle and the end of the stance, the foot rolled on
@@ -60,35 +61,37 @@ FootholdSpot clearFootholdSpot(const TerrainProbe& probe, const Eigen::Vector2d&
     return clearance / margins.shank;
   };
   const int preferred = kHalf + std::clamp(static_cast<int>(std::lround(prefer / kSpacing)), -kMaxShift, kMaxShift);
-  // A spot ahead of and higher than the preferred one counts its rise as distance too: a foot set on a tread
-  // above and ahead of the one under its hip folds the leg, and the knee drops behind the tread's nose with
-  // the shank across it.
-  auto distanceOf = [&](int k) {
-    const double shift = k * kSpacing;
-    const double rise = shift > prefer ? std::max(0.0, h[kHalf + k] - h[preferred]) : 0.0;
-    return std::abs(shift - prefer) + rise + 1e-6 * std::abs(shift);
-  };
+  // Each candidate's edge keep, and its distance from the preferred spot. A spot ahead of and higher than the
+  // preferred one counts its rise as distance too: a foot set on a tread above and ahead of the one under its
+  // hip folds the leg, and the knee drops behind the tread's nose with the shank across it.
+  constexpr int kCandidates = 2 * kMaxShift + 1;  // candidate i is the shift (i - kMaxShift) spacings
+  std::array<double, kCandidates> edge_keep{}, distance{};
+  for (int i = 0; i < kCandidates; ++i) {
+    const double shift = (i - kMaxShift) * kSpacing;
+    const double rise = shift > prefer ? std::max(0.0, h[kHalf - kMaxShift + i] - h[preferred]) : 0.0;
+    distance[i] = std::abs(shift - prefer) + rise + 1e-6 * std::abs(shift);
+    edge_keep[i] = std::min(1.0, keeps(kHalf - kMaxShift + i));
+  }
   // The clear spot nearest the preferred one, looked for nearest first (the shank's check costs most).
-  std::array<int, 2 * kMaxShift + 1> nearest{};
-  for (int k = -kMaxShift; k <= kMaxShift; ++k) nearest[k + kMaxShift] = k;
+  std::array<int, kCandidates> nearest{};
+  for (int i = 0; i < kCandidates; ++i) nearest[i] = i;
   std::sort(nearest.begin(), nearest.end(), [&](int a, int b) {  // of two as near, the one further back
-    const double da = distanceOf(a), db = distanceOf(b);
-    return da < db || (da == db && a < b);
+    return distance[a] < distance[b] || (distance[a] == distance[b] && a < b);
   });
-  for (const int k : nearest)
-    if (keeps(kHalf + k) >= 1.0 && shankKeeps(kHalf + k, 1.0) >= 1.0) return {k * kSpacing, true};
+  for (const int i : nearest) {
+    if (edge_keep[i] >= 1.0 && shankKeeps(kHalf - kMaxShift + i, 1.0) >= 1.0)
+      return {(i - kMaxShift) * kSpacing, true};
+  }
   // None is clear: the spot that keeps the margins best, the nearest of equals.
   FootholdSpot best{0.0, false};
   double best_distance = std::numeric_limits<double>::infinity(), best_keep = -1.0;
-  for (int k = -kMaxShift; k <= kMaxShift; ++k) {
-    const double distance = distanceOf(k);
+  for (int i = 0; i < kCandidates; ++i) {
     auto wins = [&](double keep) {
-      return keep > best_keep + 1e-9 || (keep >= best_keep - 1e-9 && distance < best_distance);
+      return keep > best_keep + 1e-9 || (keep >= best_keep - 1e-9 && distance[i] < best_distance);
     };
-    const double edge_keep = std::min(1.0, keeps(kHalf + k));
-    if (!wins(edge_keep)) continue;  // the shank can only lower a spot's keep
-    const double keep = std::min(edge_keep, shankKeeps(kHalf + k, best_keep - 1e-9));
-    if (wins(keep)) best = {k * kSpacing, false}, best_distance = distance, best_keep = keep;
+    if (!wins(edge_keep[i])) continue;  // the shank can only lower a spot's keep
+    const double keep = std::min(edge_keep[i], shankKeeps(kHalf - kMaxShift + i, best_keep - 1e-9));
+    if (wins(keep)) best = {(i - kMaxShift) * kSpacing, false}, best_distance = distance[i], best_keep = keep;
   }
   return best;
 }

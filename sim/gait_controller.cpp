@@ -285,8 +285,9 @@ GaitController::LegKinematics GaitController::legKinematics(const mjData* data, 
 Eigen::Vector3d GaitController::stanceTorques(const mjData* data, const Leg& leg, Eigen::Vector3d force,
                                               const LegKinematics& kin) const {
   const Eigen::Vector3d& n = leg.ground_normal;
-  const double normal = std::max(force.dot(n), options_.min_normal_force);
-  Eigen::Vector3d tangential = force - force.dot(n) * n;
+  const double pushed = force.dot(n);
+  const double normal = std::max(pushed, options_.min_normal_force);
+  Eigen::Vector3d tangential = force - pushed * n;
   const double along = tangential.norm();
   const double slope = std::sqrt(std::max(0.0, 1.0 - n.z() * n.z())) / n.z();  // tan of the ground's tilt
   const double friction = std::max(options_.friction, slope + options_.friction_over_slope);

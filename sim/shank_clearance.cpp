@@ -27,9 +27,10 @@ SagittalPoint rolledFoot(const SagittalPoint& hip_at_touchdown, const SagittalPo
     return std::atan2(up.x(), up.y());
   };
   // The roll moves the foot, which turns the shank a little less: two passes settle it to well under 1 mm.
+  const double at_touchdown = pitch(hip_at_touchdown, foot);
   SagittalPoint rolled = foot;
   for (int pass = 0; pass < 2; ++pass)
-    rolled.x() = foot.x() + foot_radius * (pitch(hip_at_lift_off, rolled) - pitch(hip_at_touchdown, foot));
+    rolled.x() = foot.x() + foot_radius * (pitch(hip_at_lift_off, rolled) - at_touchdown);
   return rolled;
 }
 
