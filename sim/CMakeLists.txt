@@ -8,6 +8,7 @@ add_library(coral_sim
   terrain_probe.cpp
   foothold_spot.cpp
   shank_clearance.cpp
+  shank_contact_log.cpp
   gait_controller.cpp
   route_follower.cpp
   foot_contacts.cpp

@@ -35,6 +35,9 @@ std::vector<std::string> gaitWarnings(const RunSummary& s, double clean_shank_sh
                   "terrain is beyond what the gait walks cleanly (README: Terrain the robot walks)",
                   100.0 * shank_share, 100.0 * clean_shank_share);
     out.emplace_back(text);
+    if (const std::optional<ShankContact> longest = longestShankContact(s.shank_contacts))
+      out.back() += "; " + std::to_string(s.shank_contacts.size()) +
+                    (s.shank_contacts.size() == 1 ? " episode: " : " episodes, the longest ") + describe(*longest);
   }
   if (s.unclear_footholds > 0) {
     std::snprintf(text, sizeof(text),
@@ -70,17 +73,16 @@ Simulation::Simulation(World& world, SimulationOptions options)
       options_(options),
       controller_(world.model(), options.gait),
       follower_(world.route(), options.follower),
-      probe_(world.model(), world.data()) {
+      probe_(world.model(), world.data()),
+      trunk_body_(mj_name2id(world.model(), mjOBJ_BODY, "trunk")),
+      shanks_(world.model(), trunk_body_) {
   const mjModel* m = world.model();
-  trunk_body_ = mj_name2id(m, mjOBJ_BODY, "trunk");
-  shank_geom_.assign(m->ngeom, 0);
   body_geom_.assign(m->ngeom, 0);
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->body_rootid[m->geom_bodyid[g]] != trunk_body_) continue;  // not part of the robot
+    if (shanks_.isShank(g)) continue;
     const char* name = mj_id2name(m, mjOBJ_GEOM, g);
-    const std::string n = name ? name : "";
-    if (endsWith(n, "_foot")) continue;
-    (endsWith(n, "_shank") ? shank_geom_ : body_geom_)[g] = 1;
+    if (!endsWith(name ? name : "", "_foot")) body_geom_[g] = 1;
   }
   constexpr std::array<const char*, 4> kFeet = {"FL_foot", "FR_foot", "HL_foot", "HR_foot"};
   for (int f = 0; f < 4; ++f) foot_geom_[f] = mj_name2id(m, mjOBJ_GEOM, kFeet[f]);
@@ -119,9 +121,7 @@ bool Simulation::step() {
   const GaitCommand command = follower_.command(d->time, m->opt.timestep, p, yawOf(d->xquat + 4 * trunk_body_), probe_);
   controller_.compute(d, command, probe_, d->ctrl);
   mj_step2(m, d);
-  shank_touching_ = false;
-  for (int i = 0; i < d->ncon; ++i)
-    if (shank_geom_[d->contact[i].geom1] || shank_geom_[d->contact[i].geom2]) shank_touching_ = true;
+  shank_touching_ = shanks_.record(m, d, start_.time, follower_.progress());
   if (!fall_) fall_ = checkFall();
   return !fall_;
 }
@@ -228,6 +228,7 @@ RunSummary Simulation::run(double duration, const std::string& out_dir,
   summary.fall = fall_;
   summary.elevation_range = z_max - z_min;
   summary.unclear_footholds = controller_.touchdownsWithoutClearSpot();
+  summary.shank_contacts = shanks_.episodes();
   summary.mean_speed = finished_at > 0.0 ? distance_xy / std::max(1e-9, walking_time) : distance_xy / std::max(1e-9, d->time);
   const Eigen::Vector3d end = world_.route().at(world_.route().length()).position;
   summary.end_distance = (previous - end).head<2>().norm();
@@ -266,6 +267,13 @@ void writeSummary(const RunSummary& s, const std::string& path) {
   j["lateral_rmse_m"] = rounded(s.lateral_rmse, 4);
   j["lateral_max_m"] = rounded(s.lateral_max, 4);
   j["shank_contact_steps"] = s.shank_contact_steps;
+  if (!s.shank_contacts.empty()) {
+    nlohmann::ordered_json episodes = nlohmann::ordered_json::array();
+    for (const ShankContact& c : s.shank_contacts)
+      episodes.push_back({{"shank", c.shank}, {"touched", c.touched}, {"time_s", rounded(c.time, 3)},
+                          {"duration_s", rounded(c.duration, 3)}, {"s_m", rounded(c.s, 3)}, {"steps", c.steps}});
+    j["shank_contacts"] = episodes;
+  }
   j["steps"] = s.steps;
   j["stance_slip_max_mps"] = rounded(s.stance_slip_max, 3);
   j["unclear_footholds"] = s.unclear_footholds;

@@ -11,6 +11,7 @@
 #include "sim/gait_controller.hpp"
 #include "sim/ground_truth.hpp"
 #include "sim/route_follower.hpp"
+#include "sim/shank_contact_log.hpp"
 #include "sim/terrain_probe.hpp"
 #include "sim/world.hpp"
 
@@ -64,6 +65,7 @@ struct RunSummary {
   double lateral_rmse = 0.0;      // m, trunk off the centre line
   double lateral_max = 0.0;       // m
   long shank_contact_steps = 0;   // physics steps with a shank touching anything (grazing a step nose)
+  std::vector<ShankContact> shank_contacts;  // where: each episode of a shank touching, in time order
   long steps = 0;
   // The share of the physics steps with a shank touching (NaN for a run of no steps).
   double shankContactShare() const { return static_cast<double>(shank_contact_steps) / steps; }
@@ -125,8 +127,9 @@ class Simulation {
   RouteFollower follower_;
   TerrainProbe probe_;
   int trunk_body_ = -1;
-  std::vector<char> shank_geom_, body_geom_;  // per geom: is a shank / is another non-foot robot geom
-  std::array<int, 4> foot_geom_{};             // FL, FR, HL, HR
+  ShankContactLog shanks_;         // where the shanks touched
+  std::vector<char> body_geom_;    // per geom: is a robot geom other than a foot or a shank
+  std::array<int, 4> foot_geom_{};  // FL, FR, HL, HR
   std::optional<Fall> fall_;
   bool shank_touching_ = false;
   StepStart start_;

@@ -5,7 +5,7 @@ include(GoogleTest)
 set(coral_unit_tests test_robot_model test_scenario test_dataset test_radar_ego_velocity test_odometry_factors
     test_sliding_window_odometry test_result_tables test_plots test_run_spec
     test_input_limits test_terrain_pieces test_run_folder test_fault_schedule test_view_culling test_foothold_spot
-    test_shank_clearance)
+    test_shank_clearance test_shank_contact_log)
 
 # One executable per test file; each gets its own CTest entries through gtest_discover_tests.
 function(coral_test name)
@@ -29,6 +29,7 @@ coral_test(test_route coral_sim)
 coral_test(test_world coral_sim)
 coral_test(test_foothold_spot coral_sim)
 coral_test(test_shank_clearance coral_sim)  # the knee from the links, the shank over a nose, the rolling foot
+coral_test(test_shank_contact_log coral_sim)  # where a shank touched: one episode per touch
 coral_test(test_walking coral_sim)
 coral_test(test_terrain_matrix coral_sim)  # issue 13: the terrain range, one CTest case per cell (ctest -j2)
 coral_test(test_mujoco_messages coral_sim)

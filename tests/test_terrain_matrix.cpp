@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -90,7 +91,8 @@ const Cell kCells[] = {
 // Rises of 0.20 m touch with a shank climbing and descending a 0.25 m run. Down a 0.20/0.35 m flight a hind
 // thigh touches the landing's nose at the first step down: the hip comes 3 cm lower than the foothold search
 // predicted (the trunk pitches 0.1 rad short of its command after a hard touchdown), and the knee comes down
-// on the nose. Down at friction 0.3 the shank touches the nose behind the foot. 10 degrees up at friction 0.2
+// on the nose. Down at friction 0.3 a front foot lands at 2.2 m/s, slides out of the impact, bounces and
+// carries on through the air past the nose: the shank lies on that nose. 10 degrees up at friction 0.2
 // the feet slip back: two seeds slide down and fall, the others miss the speed (holding still there already
 // takes 0.18 of the 0.2 the ground gives).
 const Cell kBeyond[] = {
@@ -146,11 +148,12 @@ RunSummary walkAndCheck(const Scenario& scenario, const std::string& name) {
   Simulation simulation(world);
   const RunSummary s = simulation.run(scenario.duration);
   char line[256];
-  std::snprintf(line, sizeof(line), "  %s seed %llu: %s, %ld shank contact steps (%.3f %%), speed RMSE %.3f\n",
+  std::snprintf(line, sizeof(line), "  %s seed %llu: %s, %ld shank contact steps (%.3f %%), speed RMSE %.3f",
                 name.c_str(), static_cast<unsigned long long>(scenario.seed),
                 s.fall ? "fell" : s.completed ? "walked" : "stopped", s.shank_contact_steps,
                 100.0 * s.shankContactShare(), s.speed_rmse);
-  std::cout << line;
+  const std::optional<ShankContact> longest = longestShankContact(s.shank_contacts);
+  std::cout << line << (longest ? "; longest shank contact: " + describe(*longest) : std::string()) << "\n";
   EXPECT_FALSE(s.fall.has_value()) << (s.fall ? s.fall->reason + " at t = " + std::to_string(s.fall->time) +
                                                     " s, s = " + std::to_string(s.fall->s) + " m"
                                               : "");

@@ -1,0 +1,63 @@
+#include "sim/shank_contact_log.hpp"
+
+#include <cstdio>
+
+namespace coral::sim {
+
+ShankContactLog::ShankContactLog(const mjModel* model, int trunk_body) : shank_of_geom_(model->ngeom, -1) {
+  const std::string suffix = "_shank";
+  int shanks = 0;
+  for (int g = 0; g < model->ngeom; ++g) {
+    if (model->body_rootid[model->geom_bodyid[g]] != trunk_body) continue;  // not part of the robot
+    const char* name = mj_id2name(model, mjOBJ_GEOM, g);
+    const std::string n = name ? name : "";
+    if (n.size() >= suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
+      shank_of_geom_[g] = shanks++;
+  }
+  last_.resize(shanks);
+  touching_.resize(shanks);
+}
+
+bool ShankContactLog::record(const mjModel* model, const mjData* data, double time, double s) {
+  touching_.assign(touching_.size(), 0);
+  bool any = false;
+  for (int i = 0; i < data->ncon; ++i) {
+    const mjContact& c = data->contact[i];
+    const int geom = isShank(c.geom1) ? c.geom1 : isShank(c.geom2) ? c.geom2 : -1;
+    if (geom < 0) continue;
+    any = true;
+    const int k = shank_of_geom_[geom];
+    if (touching_[k]) continue;  // one count a step, whatever the number of contact points
+    touching_[k] = 1;
+    if (last_[k]) {
+      ShankContact& episode = episodes_[*last_[k]];
+      if (time - (episode.time + episode.duration) <= kMergeGap + 1e-9) {
+        episode.duration = time - episode.time;
+        ++episode.steps;
+        continue;
+      }
+    }
+    const char* shank = mj_id2name(model, mjOBJ_GEOM, geom);
+    const char* other = mj_id2name(model, mjOBJ_GEOM, geom == c.geom1 ? c.geom2 : c.geom1);
+    last_[k] = episodes_.size();
+    episodes_.push_back({shank ? shank : "shank", other ? other : "the world", time, s, 0.0, 1});
+  }
+  return any;
+}
+
+std::optional<ShankContact> longestShankContact(const std::vector<ShankContact>& episodes) {
+  std::optional<ShankContact> longest;
+  for (const ShankContact& e : episodes)
+    if (!longest || e.steps > longest->steps) longest = e;
+  return longest;
+}
+
+std::string describe(const ShankContact& contact) {
+  char text[200];
+  std::snprintf(text, sizeof(text), "%s on %s from t = %.3f s for %.3f s (%ld steps), s = %.2f m",
+                contact.shank.c_str(), contact.touched.c_str(), contact.time, contact.duration, contact.steps,
+                contact.s);
+  return text;
+}
+
+}  // namespace coral::sim
