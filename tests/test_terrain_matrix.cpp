@@ -136,13 +136,25 @@ Scenario scenarioOf(const Cell& cell) {
   return parseScenario(text, std::string(cell.name) + ".yaml");
 }
 
-// Whether the run meets the matrix's criteria: no fall, the route finished, shank contacts under
-// kMaxShankShare of the steps, the commanded speed tracked.
-bool clean(const RunSummary& s) {
-  return !s.fall && s.completed && s.shankContactShare() < kMaxShankShare && s.speed_rmse < kMaxSpeedRmse;
+// What keeps a run from being a clean walk of its cell, one line each: a fall, the route not finished, shank
+// contacts in kMaxShankShare of the steps or more, the commanded speed not tracked. None: clean.
+std::vector<std::string> notClean(const RunSummary& s) {
+  std::vector<std::string> why;
+  if (s.fall)
+    why.push_back("fell: " + s.fall->reason + " at t = " + std::to_string(s.fall->time) + " s, s = " +
+                  std::to_string(s.fall->s) + " m");
+  if (!s.completed)
+    why.push_back("reached " + std::to_string(s.progress) + " of " + std::to_string(s.route_length) + " m");
+  if (!(s.shankContactShare() < kMaxShankShare))
+    why.push_back("shank contact in " + std::to_string(s.shank_contact_steps) + " of " + std::to_string(s.steps) +
+                  " steps");
+  if (!(s.speed_rmse < kMaxSpeedRmse)) why.push_back("speed RMSE " + std::to_string(s.speed_rmse) + " m/s");
+  return why;
 }
 
-// Walks the scenario, prints its line and fails on what clean() rejects.
+bool clean(const RunSummary& s) { return notClean(s).empty(); }
+
+// Walks the scenario, prints its line and fails on each of notClean()'s reasons.
 RunSummary walkAndCheck(const Scenario& scenario, const std::string& name) {
   World world(scenario, coral::robotModelPath().string());
   Simulation simulation(world);
@@ -154,12 +166,7 @@ RunSummary walkAndCheck(const Scenario& scenario, const std::string& name) {
                 100.0 * s.shankContactShare(), s.speed_rmse);
   const std::optional<ShankContact> longest = longestShankContact(s.shank_contacts);
   std::cout << line << (longest ? "; longest shank contact: " + describe(*longest) : std::string()) << "\n";
-  EXPECT_FALSE(s.fall.has_value()) << (s.fall ? s.fall->reason + " at t = " + std::to_string(s.fall->time) +
-                                                    " s, s = " + std::to_string(s.fall->s) + " m"
-                                              : "");
-  EXPECT_TRUE(s.completed) << "reached " << s.progress << " of " << s.route_length << " m";
-  EXPECT_LT(s.shankContactShare(), kMaxShankShare) << s.shank_contact_steps << " of " << s.steps << " steps";
-  EXPECT_LT(s.speed_rmse, kMaxSpeedRmse);
+  for (const std::string& reason : notClean(s)) ADD_FAILURE() << reason;
   return s;
 }
 
