@@ -40,7 +40,8 @@ bool ShankContactLog::record(const mjModel* model, const mjData* data, double ti
     const char* shank = mj_id2name(model, mjOBJ_GEOM, geom);
     const char* other = mj_id2name(model, mjOBJ_GEOM, geom == c.geom1 ? c.geom2 : c.geom1);
     last_[k] = episodes_.size();
-    episodes_.push_back({shank ? shank : "shank", other ? other : "the world", time, s, 0.0, 1});
+    episodes_.push_back(
+        {shank ? shank : "shank", other ? other : "the world", {c.pos[0], c.pos[1], c.pos[2]}, time, s, 0.0, 1});
   }
   return any;
 }
@@ -53,10 +54,12 @@ std::optional<ShankContact> longestShankContact(const std::vector<ShankContact>&
 }
 
 std::string describe(const ShankContact& contact) {
-  char text[200];
-  std::snprintf(text, sizeof(text), "%s on %s from t = %.3f s for %.3f s (%ld steps), s = %.2f m",
-                contact.shank.c_str(), contact.touched.c_str(), contact.time, contact.duration, contact.steps,
-                contact.s);
+  char text[240];
+  const std::array<double, 3>& p = contact.point;
+  std::snprintf(text, sizeof(text),
+                "%s on %s at (%.2f, %.2f, %.2f) from t = %.3f s for %.3f s (%ld steps), robot at s = %.2f m",
+                contact.shank.c_str(), contact.touched.c_str(), p[0], p[1], p[2], contact.time, contact.duration,
+                contact.steps, contact.s);
   return text;
 }
 

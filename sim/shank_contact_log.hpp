@@ -5,6 +5,7 @@
 // tread, the rise, the friction) without instrumenting the simulation.
 #include <mujoco/mujoco.h>
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,11 +16,14 @@ namespace coral::sim {
 // on a nose chatters on and off it from one step to the next; that is one touch, not ten).
 struct ShankContact {
   std::string shank;      // the shank's geom, e.g. "HL_shank"
-  std::string touched;    // the geom it touched first, e.g. "seg1_2": segment 1's piece 2 ("the world": unnamed)
-  double time = 0.0;      // s, the episode's first step
-  double s = 0.0;         // m, route arc length reached then
-  double duration = 0.0;  // s, from its first touching step to its last
-  long steps = 0;         // physics steps with this shank touching
+  // The geom it touched first, as world.xml names it ("the world": unnamed): e.g. "seg1_2", a piece of the
+  // route's segment 1 (a stair's step is one or more pieces, its top and the slab under it).
+  std::string touched;
+  std::array<double, 3> point{};  // m, world frame: where it touched first (a nose's corner, say)
+  double time = 0.0;              // s, the episode's first step
+  double s = 0.0;                 // m, the robot's route arc length then
+  double duration = 0.0;          // s, from its first touching step to its last
+  long steps = 0;                 // physics steps with this shank touching
 };
 
 class ShankContactLog {
@@ -51,7 +55,7 @@ class ShankContactLog {
 // The episode with the most touching steps (the first of equals), or none.
 std::optional<ShankContact> longestShankContact(const std::vector<ShankContact>& episodes);
 
-// "HL_shank on seg1_2 from t = 3.162 s for 0.098 s (74 steps), s = 2.10 m".
+// "FL_shank on seg1_2 at (2.10, 0.12, -0.30) from t = 3.162 s for 0.098 s (74 steps), robot at s = 1.56 m".
 std::string describe(const ShankContact& contact);
 
 }  // namespace coral::sim

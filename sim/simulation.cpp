@@ -270,8 +270,15 @@ void writeSummary(const RunSummary& s, const std::string& path) {
   if (!s.shank_contacts.empty()) {
     nlohmann::ordered_json episodes = nlohmann::ordered_json::array();
     for (const ShankContact& c : s.shank_contacts)
-      episodes.push_back({{"shank", c.shank}, {"touched", c.touched}, {"time_s", rounded(c.time, 3)},
-                          {"duration_s", rounded(c.duration, 3)}, {"s_m", rounded(c.s, 3)}, {"steps", c.steps}});
+      episodes.push_back({{"shank", c.shank},
+                          {"touched", c.touched},
+                          {"x", rounded(c.point[0], 3)},
+                          {"y", rounded(c.point[1], 3)},
+                          {"z", rounded(c.point[2], 3)},
+                          {"time_s", rounded(c.time, 3)},
+                          {"duration_s", rounded(c.duration, 3)},
+                          {"s_m", rounded(c.s, 3)},
+                          {"steps", c.steps}});
     j["shank_contacts"] = episodes;
   }
   j["steps"] = s.steps;

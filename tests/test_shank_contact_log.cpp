@@ -63,6 +63,9 @@ TEST(ShankContactLog, OneEpisodePerTouchWithWhatItTouchedWhenAndWhere) {
   const ShankContact& hr = episodes[fl_first ? 1 : 0];
   EXPECT_EQ(fl.shank, "FL_shank");
   EXPECT_EQ(fl.touched, "floor");
+  EXPECT_NEAR(fl.point[0], 0.3, 0.021);  // under the shank's capsule, at the floor
+  EXPECT_NEAR(fl.point[1], 0.1, 0.021);
+  EXPECT_NEAR(fl.point[2], 0.0, 0.011);
   EXPECT_EQ(hr.shank, "HR_shank");
   EXPECT_TRUE(hr.touched == "floor" || hr.touched == "the world") << hr.touched;  // the box has no name
 }
@@ -92,7 +95,9 @@ TEST(ShankContactLog, ChatterWithinTheMergeGapIsOneTouchALongerBreakANewOne) {
   const std::optional<ShankContact> longest = longestShankContact(robot.log.episodes());
   ASSERT_TRUE(longest.has_value());
   EXPECT_EQ(longest->steps, 5);
-  EXPECT_EQ(describe(fl[0]), "FL_shank on floor from t = 0.000 s for 0.009 s (5 steps), s = 0.00 m");
+  EXPECT_EQ(describe(fl[0]).substr(0, 21), "FL_shank on floor at ");
+  EXPECT_NE(describe(fl[0]).find(" from t = 0.000 s for 0.009 s (5 steps), robot at s = 0.00 m"), std::string::npos)
+      << describe(fl[0]);
   EXPECT_FALSE(longestShankContact({}).has_value());
 }
 
