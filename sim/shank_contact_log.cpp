@@ -1,18 +1,16 @@
 #include "sim/shank_contact_log.hpp"
 
 #include <cstdio>
+#include <string_view>
 
 namespace coral::sim {
 
 ShankContactLog::ShankContactLog(const mjModel* model, int trunk_body) : shank_of_geom_(model->ngeom, -1) {
-  const std::string suffix = "_shank";
   int shanks = 0;
   for (int g = 0; g < model->ngeom; ++g) {
     if (model->body_rootid[model->geom_bodyid[g]] != trunk_body) continue;  // not part of the robot
     const char* name = mj_id2name(model, mjOBJ_GEOM, g);
-    const std::string n = name ? name : "";
-    if (n.size() >= suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
-      shank_of_geom_[g] = shanks++;
+    if (std::string_view(name ? name : "").ends_with("_shank")) shank_of_geom_[g] = shanks++;
   }
   last_.resize(shanks);
   touching_.resize(shanks);

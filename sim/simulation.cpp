@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -18,10 +19,6 @@ namespace {
 
 double yawOf(const mjtNum* q) {  // MuJoCo's w x y z
   return coral::yawOf(Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix());
-}
-
-bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 // A terrain walked, but not as the robot is rated to walk it: the user hears it, not only summary.json.
@@ -82,7 +79,7 @@ Simulation::Simulation(World& world, SimulationOptions options)
     if (m->body_rootid[m->geom_bodyid[g]] != trunk_body_) continue;  // not part of the robot
     if (shanks_.isShank(g)) continue;
     const char* name = mj_id2name(m, mjOBJ_GEOM, g);
-    if (!endsWith(name ? name : "", "_foot")) body_geom_[g] = 1;
+    if (!std::string_view(name ? name : "").ends_with("_foot")) body_geom_[g] = 1;
   }
   constexpr std::array<const char*, 4> kFeet = {"FL_foot", "FR_foot", "HL_foot", "HR_foot"};
   for (int f = 0; f < 4; ++f) foot_geom_[f] = mj_name2id(m, mjOBJ_GEOM, kFeet[f]);
