@@ -2,6 +2,8 @@
 // where; chatter within ShankContactLog::kMergeGap stays one episode; other robot geoms are not shanks.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "mujoco_models.hpp"
 #include "sim/shank_contact_log.hpp"
 
@@ -28,17 +30,21 @@ const char* kRobot = R"(
   </worldbody>
 </mujoco>)";
 
+// The robot's data and log exist only once its model compiled (compileMjcf fails the test otherwise), so
+// that a model that stops compiling fails the test with MuJoCo's message instead of crashing it.
 struct Robot {
   test::MjModelPtr model = test::compileMjcf(kRobot);
-  test::MjDataPtr data{mj_makeData(model.get())};
-  ShankContactLog log{model.get(), mj_name2id(model.get(), mjOBJ_BODY, "trunk")};
+  test::MjDataPtr data{model ? mj_makeData(model.get()) : nullptr};
+  std::optional<ShankContactLog> log =
+      model ? std::optional<ShankContactLog>(std::in_place, model.get(), mj_name2id(model.get(), mjOBJ_BODY, "trunk"))
+            : std::nullopt;
   double time = 0.0;
 
   // One step with the trunk at height z.
   bool step(double z, double s = 0.0) {
     data->qpos[2] = z;
     mj_forward(model.get(), data.get());
-    const bool touching = log.record(model.get(), data.get(), time, s);
+    const bool touching = log->record(model.get(), data.get(), time, s);
     time += 0.001;
     return touching;
   }
@@ -50,7 +56,7 @@ TEST(ShankContactLog, OneEpisodePerTouchWithWhatItTouchedWhenAndWhere) {
   EXPECT_FALSE(robot.step(0.5));
   EXPECT_TRUE(robot.step(-0.19, 1.25));  // the shanks into the floor and the box, the thigh too
   for (int k = 0; k < 4; ++k) robot.step(-0.19);
-  const std::vector<ShankContact>& episodes = robot.log.episodes();
+  const std::vector<ShankContact>& episodes = robot.log->episodes();
   ASSERT_EQ(episodes.size(), 2u) << "one per shank; the thigh is no shank";
   for (const ShankContact& e : episodes) {
     EXPECT_DOUBLE_EQ(e.time, 0.001);
@@ -85,14 +91,14 @@ TEST(ShankContactLog, ChatterWithinTheMergeGapIsOneTouchALongerBreakANewOne) {
   liftFor(30);  // off for longer than the gap
   touchFor(1);
   std::vector<ShankContact> fl;
-  for (const ShankContact& e : robot.log.episodes())
+  for (const ShankContact& e : robot.log->episodes())
     if (e.shank == "FL_shank") fl.push_back(e);
   ASSERT_EQ(fl.size(), 2u);
   EXPECT_EQ(fl[0].steps, 5);
   EXPECT_NEAR(fl[0].duration, 0.009, 1e-12);  // from its first touching step (t = 0) to its last (9 ms)
   EXPECT_EQ(fl[1].steps, 1);
   EXPECT_NEAR(fl[1].time, 0.040, 1e-12);
-  const std::optional<ShankContact> longest = longestShankContact(robot.log.episodes());
+  const std::optional<ShankContact> longest = longestShankContact(robot.log->episodes());
   ASSERT_TRUE(longest.has_value());
   EXPECT_EQ(longest->steps, 5);
   EXPECT_EQ(describe(fl[0]).substr(0, 21), "FL_shank on floor at ");
